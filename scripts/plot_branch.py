@@ -14,7 +14,8 @@ import plot_common
 
 MARKERS = {"LP": ("o", "tab:red"), "HB": ("s", "tab:purple"), "BP": ("^", "tab:green"),
            "UZ": ("D", "tab:orange"), "CP": ("*", "black"), "BT": ("P", "black"),
-           "ZH": ("X", "black"), "NS": ("v", "tab:gray")}
+           "ZH": ("X", "black"), "NS": ("v", "tab:gray"), "LPC": ("o", "tab:red"),
+           "PD": ("d", "tab:brown"), "TR": ("h", "tab:cyan")}
 
 
 def vertical(columns, names, y):
