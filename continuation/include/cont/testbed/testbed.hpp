@@ -6,6 +6,8 @@
 //   lorenz       Lorenz (sigma, rho, beta)                    pitchfork rho = 1, Hopf rho = 470/19
 //   brusselator  x' = A - (B+1) x + x^2 y, y' = B x - x^2 y    Hopf at B = 1 + A^2
 //   bratu        -u'' = lambda exp(u) on (0,1), u(0)=u(1)=0, N interior points  fold -> 3.5138307191
+//   duffing      x'' + delta x' + alpha x + beta x^3 = gamma cos(omega t)  period doubling
+//   pendulum     x'' + a x' + sin x = g, x an angle        rotations for g > g_c(a) ~ 4a/pi
 
 #include <functional>
 #include <memory>
