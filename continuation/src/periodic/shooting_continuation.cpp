@@ -32,22 +32,24 @@ double flip_test(const CVec& mu) {
   for (const Complex& z : mu) product *= (1.0 + z) / (1.0 + std::abs(z));
   return product.real();
 }
+// A multiplier is complex if its imaginary part exceeds the rounding of std::polar(r, pi).
+bool is_complex(const Complex& z) { return std::abs(z.imag()) > 1e-13 * std::abs(z); }
 int count_torus(const CVec& mu) {  // complex multipliers outside the unit circle
   int c = 0;
-  for (const Complex& z : mu) c += (z.imag() != 0.0 && std::abs(z) > 1.0);
+  for (const Complex& z : mu) c += (is_complex(z) && std::abs(z) > 1.0);
   return c;
 }
 double torus_test(const CVec& mu) {
   double product = 1.0;
   for (const Complex& z : mu)
-    if (z.imag() > 0.0) product *= (std::abs(z) - 1.0) / (std::abs(z) + 1.0);
+    if (is_complex(z) && z.imag() > 0.0) product *= (std::abs(z) - 1.0) / (std::abs(z) + 1.0);
   return product;
 }
 Complex closest(const CVec& mu, Complex target, bool real_only, bool complex_only) {
   Complex best(std::numeric_limits<double>::infinity(), 0.0);
   for (const Complex& z : mu) {
-    if (real_only && z.imag() != 0.0) continue;
-    if (complex_only && z.imag() <= 0.0) continue;
+    if (real_only && is_complex(z)) continue;
+    if (complex_only && !(is_complex(z) && z.imag() > 0.0)) continue;
     if (std::abs(z - target) < std::abs(best - target)) best = z;
   }
   return best;
