@@ -33,7 +33,9 @@ double flip_test(const CVec& mu) {
   return product.real();
 }
 // A multiplier is complex if its imaginary part exceeds the rounding of std::polar(r, pi).
-bool is_complex(const Complex& z) { return std::abs(z.imag()) > 1e-13 * std::abs(z); }
+bool is_complex(const Complex& z) {
+  return std::abs(z.imag()) > 1e-13 * std::abs(z);
+}
 int count_torus(const CVec& mu) {  // complex multipliers outside the unit circle
   int c = 0;
   for (const Complex& z : mu) c += (is_complex(z) && std::abs(z) > 1.0);
