@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cont/core/autodiff_vector_field.hpp"
 #include "cont/periodic/from_time_series.hpp"
 #include "cont/periodic/orbit_continuation.hpp"
 #include "cont/periodic/shooting_continuation.hpp"
@@ -257,6 +258,130 @@ TEST(Rotations, PendulumThresholdApproachesMelnikovAtSecondOrder) {
   }
   for (std::size_t k = 1; k < deviation.size(); ++k)
     EXPECT_NEAR(deviation[k] / deviation[0], 1.0, 0.01);
+}
+
+}  // namespace
+
+namespace {
+
+// Bautin-type normal form r' = r (mu + 2 r^2 - r^4), theta' = omega in Cartesian coordinates:
+// circles r^2 = 1 +- sqrt(1 + mu) of period 2 pi / omega, meeting in a fold of cycles at
+// mu = -1, r = 1, where the radial multiplier exp(T d/dr[r (mu + 2 r^2 - r^4)]) = exp(0) = 1.
+class FoldOfCycles final : public cont::AutoDiffVectorField<FoldOfCycles> {
+ public:
+  std::string name() const override { return "fold-of-cycles normal form"; }
+  int dim() const override { return 2; }
+  const cont::Parameters& parameters() const override { return parameters_; }
+  template <class S>
+  void evaluate(double, const Eigen::Matrix<S, -1, 1>& x, const Eigen::Matrix<S, -1, 1>& p,
+                Eigen::Matrix<S, -1, 1>& f) const {
+    const S r2 = x[0] * x[0] + x[1] * x[1];
+    const S g = p[0] + 2.0 * r2 - r2 * r2;
+    f[0] = g * x[0] - p[1] * x[1];
+    f[1] = g * x[1] + p[1] * x[0];
+  }
+
+ private:
+  cont::Parameters parameters_{{"mu", -0.5, "-", "unfolding parameter"},
+                               {"omega", 1.0, "rad/s", "angular frequency"}};
+};
+
+// A Stuart-Landau oscillator (x, y) beside a second one (u, v) at its origin:
+// u' = sigma u - omega2 v - u |w|^2, v' = omega2 u + sigma v - v |w|^2. The circle
+// x^2 + y^2 = mu, w = 0 has multipliers 1, exp(-2 mu T) and exp((sigma +- i omega2) T): a
+// Neimark-Sacker point at sigma = 0 with rotation angle omega2 T (mod 2 pi).
+class TorusNormalForm final : public cont::AutoDiffVectorField<TorusNormalForm> {
+ public:
+  std::string name() const override { return "torus normal form"; }
+  int dim() const override { return 4; }
+  const cont::Parameters& parameters() const override { return parameters_; }
+  template <class S>
+  void evaluate(double, const Eigen::Matrix<S, -1, 1>& x, const Eigen::Matrix<S, -1, 1>& p,
+                Eigen::Matrix<S, -1, 1>& f) const {
+    const S r2 = x[0] * x[0] + x[1] * x[1], w2 = x[2] * x[2] + x[3] * x[3];
+    f[0] = p[0] * x[0] - x[1] - x[0] * r2;
+    f[1] = x[0] + p[0] * x[1] - x[1] * r2;
+    f[2] = p[1] * x[2] - p[2] * x[3] - x[2] * w2;
+    f[3] = p[2] * x[2] + p[1] * x[3] - x[3] * w2;
+  }
+
+ private:
+  cont::Parameters parameters_{{"mu", 0.5, "1/s", "growth rate of the first oscillator"},
+                               {"sigma", -0.3, "1/s", "growth rate of the second oscillator"},
+                               {"omega2", std::sqrt(2.0), "rad/s", "its angular frequency"}};
+};
+
+cont::PeriodicOrbit circle(double radius, double period, const Vec& p, int dim) {
+  cont::PeriodicOrbit o;
+  o.mesh = cont::CollocationMesh(20, 4);
+  o.values = cont::Mat::Zero(dim, o.mesh.points());
+  for (int k = 0; k < o.mesh.points(); ++k) {
+    const double a = 2 * kPi * o.mesh.time(k);
+    o.values(0, k) = radius * std::cos(a);
+    o.values(1, k) = radius * std::sin(a);
+  }
+  o.period = period;
+  o.parameters = p;
+  o.shift = Vec::Zero(dim);
+  return o;
+}
+
+TEST(FoldOfCycles, LocatedAtTheClosedFormByShootingAndCollocation) {
+  FoldOfCycles field;
+  Vec p(2);
+  p << -0.9, 1.0;
+  const auto start = circle(std::sqrt(1 + std::sqrt(0.1)), 2 * kPi, p, 2);  // the stable circle
+  cont::OrbitSettings os;
+  os.arclength.direction = -1;
+  os.arclength.max_step = 0.1;
+  os.arclength.parameter_min = -2.0;
+  os.arclength.max_points = 20;
+  const auto shooting = cont::continue_shooting_orbits(field, start, 0, os, adams(4, 1e-12));
+  const auto collocation = cont::continue_periodic_orbits(field, start, 0, os);
+  for (const auto* family : {&shooting, &collocation}) {
+    const auto lpc = family->special(cont::PointType::Fold);
+    ASSERT_EQ(lpc.size(), 1u) << family->kind;
+    const auto& fold = lpc[0].point(*family);
+    std::printf(
+        "[ shooting ] fold of cycles (%s): mu = %.12f (exact -1), r = %.10f, "
+        "multipliers %.8f %.8f\n",
+        family->kind.c_str(), fold.p[0], fold.x.norm(), fold.eigenvalues[0].real(),
+        fold.eigenvalues[1].real());
+    EXPECT_NEAR(fold.p[0], -1.0, 1e-9) << family->kind;
+    // At distance d = |mu + 1| from the fold r^2 = 1 +- sqrt(d) and the radial multiplier is
+    // exp(-+4 sqrt(d) T (1 +- sqrt(d))): both are only sqrt(d)-close to their fold values.
+    const double root = std::sqrt(std::abs(fold.p[0] + 1.0));
+    EXPECT_NEAR(fold.x.norm(), 1.0, root + 1e-9) << family->kind;
+    EXPECT_NEAR(std::abs(fold.eigenvalues[1]), 1.0, 5 * root * 2 * kPi + 1e-9) << family->kind;
+    // Past the fold: the inner, unstable circles r^2 = 1 - sqrt(1 + mu).
+    EXPECT_EQ(family->points.back().unstable, 1) << family->kind;
+  }
+}
+
+TEST(NeimarkSacker, LocatedAtTheClosedFormByShootingAndCollocation) {
+  TorusNormalForm field;
+  const double mu = 0.5, omega2 = std::sqrt(2.0), T = 2 * kPi;
+  Vec p(3);
+  p << mu, -0.3, omega2;
+  const auto start = circle(std::sqrt(mu), T, p, 4);
+  cont::OrbitSettings os;
+  os.arclength.max_step = 0.1;
+  os.arclength.parameter_max = 0.3;
+  const auto shooting = cont::continue_shooting_orbits(field, start, 1, os, adams(4, 1e-12));
+  const auto collocation = cont::continue_periodic_orbits(field, start, 1, os);
+  const double angle = std::remainder(omega2 * T, 2 * kPi);
+  for (const auto* family : {&shooting, &collocation}) {
+    const auto ns = family->special(cont::PointType::NeimarkSacker);
+    ASSERT_EQ(ns.size(), 1u) << family->kind;
+    const auto& torus = ns[0].point(*family);
+    std::printf(
+        "[ shooting ] Neimark-Sacker (%s): sigma = %.3e (exact 0), rotation angle "
+        "%.10f (exact %.10f)\n",
+        family->kind.c_str(), torus.p[1], ns[0].data.at("rotation_angle"), angle);
+    EXPECT_NEAR(torus.p[1], 0.0, 1e-9) << family->kind;
+    EXPECT_NEAR(std::abs(ns[0].data.at("rotation_angle")), std::abs(angle), 1e-8);
+    EXPECT_EQ(family->points.back().unstable, 2) << family->kind;
+  }
 }
 
 }  // namespace
