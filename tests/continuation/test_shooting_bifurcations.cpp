@@ -98,46 +98,31 @@ TEST(PeriodDoubling, ForcedDuffingFlipByShootingAgreesWithCollocation) {
   const double delta = p[0], T = duffing.forcing_period(p).value();
   const auto shooting = cont::continue_shooting_orbits(duffing, duffing_rest(duffing, p), 3,
                                                        duffing_continuation(), adams(4, 1e-12));
-  const auto pd = shooting.special(cont::PointType::PeriodDoubling);
-  ASSERT_EQ(pd.size(), 1u) << shooting.stop_reason;
-  const auto& flip = pd[0].point(shooting);
-  const double gamma_shooting = flip.p[3];
-  EXPECT_NEAR(flip.eigenvalues[0].real(), -1.0, 1e-9);
-  EXPECT_NEAR(flip.eigenvalues[1].real(), -std::exp(-delta * T), 1e-9);
-
   const auto collocation =
       cont::continue_periodic_orbits(duffing, duffing_rest(duffing, p), 3, duffing_continuation());
-  const cont::PeriodicOrbit orbit = collocation_flip(duffing, collocation);
-  const double gamma_collocation = orbit.parameters[3];
+  double gamma[2];
+  int i = 0;
+  for (const auto* family : {&shooting, &collocation}) {
+    const auto pd = family->special(cont::PointType::PeriodDoubling);
+    ASSERT_EQ(pd.size(), 1u) << family->kind << ": " << family->stop_reason;
+    const auto& flip = pd[0].point(*family);
+    EXPECT_NEAR(flip.eigenvalues[0].real(), -1.0, 1e-9) << family->kind;
+    EXPECT_NEAR(flip.eigenvalues[1].real(), -std::exp(-delta * T), 1e-9) << family->kind;
+    gamma[i++] = flip.p[3];
+  }
+  // The continuation's location against the flip of the collocation orbits at fixed gamma.
+  const double gamma_fixed = collocation_flip(duffing, collocation).parameters[3];
   std::printf(
       "[ shooting ] Duffing period doubling: gamma_PD shooting %.12f, collocation (NTST 40, "
-      "NCOL 4) %.12f, difference %.2e\n",
-      gamma_shooting, gamma_collocation, gamma_shooting - gamma_collocation);
-  EXPECT_NEAR(gamma_shooting, gamma_collocation, 1e-7);
-  EXPECT_NEAR(orbit.floquet.values[0].real(), -1.0, 1e-9);
+      "NCOL 4) %.12f, difference %.2e; collocation at fixed gamma %.12f\n",
+      gamma[0], gamma[1], gamma[0] - gamma[1], gamma_fixed);
+  EXPECT_NEAR(gamma[0], gamma[1], 1e-7);
+  EXPECT_NEAR(gamma[1], gamma_fixed, 1e-9);
   // The two methods' orbits at the flip coincide too.
-  EXPECT_LT((orbit.values.col(0) - flip.x).lpNorm<Eigen::Infinity>(), 1e-7);
-}
-
-// Disabled: continue_periodic_orbits (orbit_continuation.cpp, OrbitTracer) locates the PD on the
-// test function |mu| - 1 of "the real multiplier nearest to the one tracked at the previous
-// trial point". Here both multipliers are real and close at the start of the bracket
-// (-0.567, -0.367 at gamma = 0.2518); at the first trial point the one moving to -1 is farther
-// from the tracked value than the other, the tracker jumps to the multiplier moving to 0, and
-// the "located" PD is the end of the step: gamma = 0.27265 with mu = -1.172, 7e-3 from the
-// flip. Enable when the engine locates on a test function that is continuous through such
-// brackets (e.g. det(M + I) as above).
-TEST(PeriodDoubling, DISABLED_CollocationContinuationLocatesTheDuffingFlip) {
-  cont::testbed::Duffing duffing;
-  const Vec p = duffing.parameters().defaults();
-  const auto collocation =
-      cont::continue_periodic_orbits(duffing, duffing_rest(duffing, p), 3, duffing_continuation());
-  const double gamma_flip = collocation_flip(duffing, collocation).parameters[3];
-  const auto pd = collocation.special(cont::PointType::PeriodDoubling);
-  ASSERT_EQ(pd.size(), 1u);
-  const auto& located = pd[0].point(collocation);
-  EXPECT_NEAR(located.eigenvalues[0].real(), -1.0, 1e-8);
-  EXPECT_NEAR(located.p[3], gamma_flip, 1e-9);
+  const auto& x_shooting = shooting.special(cont::PointType::PeriodDoubling)[0].point(shooting).x;
+  const auto& x_collocation =
+      collocation.special(cont::PointType::PeriodDoubling)[0].point(collocation).x;
+  EXPECT_LT((x_shooting - x_collocation).lpNorm<Eigen::Infinity>(), 1e-7);
 }
 
 }  // namespace
