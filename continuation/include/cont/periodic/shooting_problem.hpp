@@ -25,13 +25,19 @@
 // is never formed: each factor spans only T / K, so strongly unstable orbits stay representable.
 //
 // Accuracy: the residual is computed by an adaptive integrator, so it is a smooth function of
-// the unknowns only up to the integration error; Newton's tolerances must sit above it
-// (ShootingSettings::integrator defaults to rtol = 1e-11, atol = 1e-12), and the orbit converges
-// with the integrator tolerance (not with a mesh).
+// the unknowns only up to the integration error; Newton's tolerances must sit above it (about
+// 10 rtol; ShootingSettings::integrator defaults to rtol = 1e-11, atol = 1e-12 for Newton's
+// default 1e-10), and the orbit converges with the integrator tolerance, not with a mesh. BDF
+// (the default) suits stiff models; for non-stiff ones Adams needs far fewer steps at these
+// tolerances.
+//
+// Rotations: the states are the continuous lift (the integrator does not wrap periodic
+// coordinates); only the closing condition carries the shift.
 //
 // Thread safety: the problem caches the segment flows of the last point at which sensitivities
 // were computed (the Jacobian, the tangent and the multipliers of one continuation point share
-// them); the cache is guarded by a mutex, so a problem may be shared between threads.
+// them) behind a mutex, so its const member functions may be called concurrently; accept() may
+// not.
 
 #include <memory>
 #include <mutex>
@@ -66,8 +72,8 @@ struct ShootingSettings {
 struct SegmentFlow {
   Vec end;        // phi_k(x_k)
   Mat monodromy;  // M_k = d phi_k / d x_k
-  Mat dp;         // d phi_k / d p_free at fixed T (n x nfree)
-  Vec dT;         // d phi_k / d T
+  Mat dp;         // d phi_k / d p_free (n x nfree); forced systems: with T's dependence on p
+  Vec dT;         // d phi_k / d T at fixed p
 };
 
 class MultipleShootingProblem final : public ZeroProblem {
@@ -106,7 +112,8 @@ class MultipleShootingProblem final : public ZeroProblem {
   /// Unknowns from an orbit (its values at the nodes, period, free parameters).
   Vec pack(const PeriodicOrbit& orbit) const;
   /// The orbit at u sampled on the reference's collocation mesh: each representation point
-  /// from the dense output of its segment (so users get one orbit type). No multipliers.
+  /// from the integrator's interpolant on its segment (so users get one orbit type). No
+  /// multipliers.
   PeriodicOrbit unpack(const Vec& u) const;
   double period(const Vec& u) const;
   Vec parameters(const Vec& u) const;
