@@ -43,5 +43,6 @@ std::unique_ptr<Command> make_models_command();
 std::unique_ptr<Command> make_continue_command();
 std::unique_ptr<Command> make_ship_command();
 std::unique_ptr<Command> make_surf_riding_command();
+std::unique_ptr<Command> make_parametric_roll_command();
 
 }  // namespace capsize_cli

@@ -10,6 +10,8 @@ const std::vector<CommandSpec>& commands() {
       {"ship", "Ship definitions: `ship check SHIP` validates and prints one", make_ship_command},
       {"surf-riding", "Surf-riding threshold in regular following waves (Melnikov, existence)",
        make_surf_riding_command},
+      {"parametric-roll", "Parametric roll: Mathieu stability chart, steady amplitude, map",
+       make_parametric_roll_command},
   };
   return list;
 }
