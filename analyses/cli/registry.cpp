@@ -12,6 +12,8 @@ const std::vector<CommandSpec>& commands() {
        make_surf_riding_command},
       {"simulate", "Integrate a built-in model in time and write the time series (CSV)",
        make_simulate_command},
+      {"parametric-roll", "Parametric roll: Mathieu stability chart, steady amplitude, map",
+       make_parametric_roll_command},
   };
   return list;
 }
