@@ -56,6 +56,7 @@ class Corrector final : public ZeroProblem {
     tangent_matrix(problem_, u, t_, &J, nullptr);
   }
   bool is_sparse() const override { return problem_.is_sparse(); }
+  LinearSolverKind sparse_solver() const override { return problem_.sparse_solver(); }
   void sparse_jacobian(const Vec& u, SpMat& J) const override {
     tangent_matrix(problem_, u, t_, nullptr, &J);
   }
@@ -89,7 +90,7 @@ PseudoArclength::PseudoArclength(const ZeroProblem& problem, const ArclengthSett
 Vec PseudoArclength::tangent(const Vec& u, const Vec& reference) const {
   // [H_u; (W r)^T] t = e_{N+1}: t spans the kernel of H_u and <r, t>_W = 1 > 0.
   const int n = problem_.num_unknowns();
-  auto solver = make_linear_solver(settings_.newton.linear_solver, problem_.is_sparse());
+  auto solver = make_linear_solver(settings_.newton.linear_solver, problem_);
   Vec rhs = Vec::Zero(n);
   rhs[n - 1] = 1.0;
   const Vec row = weighted(problem_, reference);

@@ -49,8 +49,8 @@ void BranchPointTest::reset(const ArcPoint& start) {
   const int n = problem.num_unknowns();
   // Inverse iteration on M^T M converges to the right singular vector of the smallest singular
   // value; M c is then along the left one. A deterministic start vector.
-  auto lu = make_linear_solver(kind_, problem.is_sparse());
-  auto lut = make_linear_solver(kind_, problem.is_sparse());
+  auto lu = make_linear_solver(kind_, problem);
+  auto lut = make_linear_solver(kind_, problem);
   if (problem.is_sparse()) {
     SpMat M;
     tangent_matrix(problem, start.u, start.tangent, nullptr, &M);
@@ -100,8 +100,8 @@ BranchDirections branch_directions(const ZeroProblem& problem, const Vec& u,
   Phi0.col(0) = tangent_guess.normalized();
   Phi0.col(1) = (kernel_guess - kernel_guess.dot(Phi0.col(0)) * Phi0.col(0)).normalized();
   const Vec psi0 = left_guess.head(m).normalized();
-  auto solver = make_linear_solver(LinearSolverKind::Automatic, problem.is_sparse());
-  auto solver_t = make_linear_solver(LinearSolverKind::Automatic, problem.is_sparse());
+  auto solver = make_linear_solver(LinearSolverKind::Automatic, problem);
+  auto solver_t = make_linear_solver(LinearSolverKind::Automatic, problem);
   if (problem.is_sparse()) {
     SpMat J;
     problem.sparse_jacobian(u, J);

@@ -41,7 +41,7 @@ NewtonResult newton_solve(const ZeroProblem& system, const Vec& u0,
     return result;
   }
 
-  auto solver = make_linear_solver(settings.linear_solver, system.is_sparse());
+  auto solver = make_linear_solver(settings.linear_solver, system);
   Mat J;
   SpMat Js;
   for (int it = 0; it < settings.max_iterations; ++it) {

@@ -63,8 +63,8 @@ void CycleBifurcationSystem::initialise_borders(const Vec& u) {
   SpMat J;
   orbit_problem_.sparse_jacobian(u, J);
   const SpMat A = singular_operator(J);
-  auto lu = make_linear_solver(LinearSolverKind::Automatic, true);
-  auto lut = make_linear_solver(LinearSolverKind::Automatic, true);
+  auto lu = make_linear_solver(LinearSolverKind::Umfpack, true);
+  auto lut = make_linear_solver(LinearSolverKind::Umfpack, true);
   SpMat I(operator_size_, operator_size_);
   I.setIdentity();
   try {
@@ -90,7 +90,7 @@ void CycleBifurcationSystem::initialise_borders(const Vec& u) {
 CycleBifurcationSystem::Test CycleBifurcationSystem::test(const Vec& u) const {
   SpMat J;
   orbit_problem_.sparse_jacobian(u, J);
-  BorderedSolver solver;
+  BorderedSolver solver(LinearSolverKind::Umfpack);  // collocation structure
   solver.factorize(singular_operator(J), b_, c_, Mat::Zero(1, 1));
   Vec rhs = Vec::Zero(operator_size_ + 1);
   rhs[operator_size_] = 1.0;
@@ -184,6 +184,7 @@ OrbitBranch continue_cycle_bifurcation_curve(const VectorField& field, const Orb
     }
     void residual(const Vec& y, Vec& r) const override { s.residual(embed(y), r); }
     bool is_sparse() const override { return true; }
+    LinearSolverKind sparse_solver() const override { return LinearSolverKind::Umfpack; }
     void sparse_jacobian(const Vec& y, SpMat& J) const override {
       SpMat F;
       s.sparse_jacobian(embed(y), F);

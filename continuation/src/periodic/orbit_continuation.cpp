@@ -410,7 +410,7 @@ Mat flip_eigenfunction(const VectorField& field, const PeriodicOrbit& orbit, int
   }
   SpMat A(n * P, n * P);
   A.setFromTriplets(entries.begin(), entries.end());
-  auto lu = make_linear_solver(LinearSolverKind::Automatic, true);
+  auto lu = make_linear_solver(problem.sparse_solver(), true);
   try {
     lu->factorize(A);
   } catch (const NumericalError&) {

@@ -37,6 +37,7 @@ class CycleBifurcationSystem final : public ZeroProblem {
   void residual(const Vec& u, Vec& r) const override;
   void jacobian(const Vec& u, Mat& J) const override;
   bool is_sparse() const override { return true; }
+  LinearSolverKind sparse_solver() const override { return LinearSolverKind::Umfpack; }
   void sparse_jacobian(const Vec& u, SpMat& J) const override;
   void accept(const Vec& u) override;
   const Vec* metric() const override { return orbit_problem_.metric(); }

@@ -32,6 +32,7 @@ class PeriodicOrbitProblem final : public ZeroProblem {
   void residual(const Vec& u, Vec& r) const override;
   void jacobian(const Vec& u, Mat& J) const override;
   bool is_sparse() const override { return true; }
+  LinearSolverKind sparse_solver() const override { return LinearSolverKind::Umfpack; }
   void sparse_jacobian(const Vec& u, SpMat& J) const override;
   void accept(const Vec& u) override;  // the new phase reference
   const Vec* metric() const override { return &metric_; }
