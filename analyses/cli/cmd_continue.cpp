@@ -270,6 +270,7 @@ class ContinueCommand : public Command {
                            const std::string& parameter) {
     os << "periodic orbits: " << family.orbits.size() << " continued in " << parameter
        << "; stopped: " << family.stop_reason << '\n';
+    for (const auto& w : family.warnings) os << "  warning: " << w << '\n';
     for (const auto& sp : family.special_points) {
       const auto& o = family.orbits[sp.index];
       std::ostringstream line;

@@ -107,3 +107,43 @@ TEST(PeriodDoublingCurve, MathieuTongueBoundaries) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FloquetAccuracy, NoMultiplierBifurcationsWhereTheTrivialMultiplierIsLost) {
+  // The ab family (AUTO demo ab, B = 14) from its Hopf point ends in a homoclinic orbit of a
+  // saddle. Near it u(0) leaves the saddle along the unstable direction, f(u(0)) and the
+  // unstable eigenvector become nearly parallel and the 2 x 2 monodromy's eigenvalues lose
+  // their digits (the trivial one drifts from 1). Period doublings reported there would be
+  // artefacts: none may be reported beyond the accuracy limit, and the branch says why.
+  cont::testbed::ExothermicReaction ab;
+  cont::Vec p = ab.parameters().defaults();
+  p[1] = 14.0;
+  cont::EquilibriumSettings es;
+  es.arclength.parameter_max = 0.3;
+  const auto equilibria = cont::continue_equilibria(ab, cont::Vec::Zero(2), p, 0, es);
+  const auto hopf = equilibria.special(cont::PointType::Hopf);
+  ASSERT_FALSE(hopf.empty());
+  cont::OrbitSettings os;
+  os.arclength.parameter_min = 0.0;
+  os.arclength.parameter_max = 0.3;
+  os.arclength.initial_step = 0.01;
+  os.arclength.max_step = 0.5;
+  os.max_period = 100.0;  // without the guard, a spurious PD at T = 95.7
+  const auto family =
+      cont::continue_orbits_from_hopf(ab, equilibria, hopf[0], cont::CollocationMesh(40, 4), os);
+  ASSERT_GT(family.orbits.back().period, 100.0) << family.stop_reason;
+  bool lost = false;
+  for (const auto& o : family.orbits) lost = lost || o.floquet.trivial_error > os.floquet_tolerance;
+  ASSERT_TRUE(lost) << "the family no longer reaches the ill-conditioned orbits";
+  ASSERT_EQ(family.warnings.size(), 1u);
+  EXPECT_NE(family.warnings[0].find("Floquet multipliers inaccurate"), std::string::npos);
+  for (const auto& sp : family.special_points) {
+    if (sp.type != cont::PointType::PeriodDoubling && sp.type != cont::PointType::NeimarkSacker)
+      continue;
+    EXPECT_LE(family.orbits[sp.index].floquet.trivial_error, os.floquet_tolerance)
+        << "period doubling at T = " << family.orbits[sp.index].period;
+  }
+}
+
+}  // namespace

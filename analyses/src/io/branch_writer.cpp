@@ -119,6 +119,7 @@ nlohmann::json branch_json(const cont::Branch& branch) {
           {"points", branch.points.size()},
           {"stop_reason", branch.stop_reason},
           {"settings", branch.settings},
+          {"warnings", branch.warnings},
           {"special_points", specials}};
 }
 

@@ -250,7 +250,8 @@ class OrbitTracer {
                       [&](const ArcPoint& q) { return q.tangent[n - 1]; });
       if (p) found.push_back({PointType::Fold, monitor(*p), {}});
     }
-    if (settings_.compute_floquet && a.floquet.values.size() && b.floquet.values.size()) {
+    if (settings_.compute_floquet && a.floquet.values.size() && b.floquet.values.size() &&
+        multipliers_trusted(branch, a) && multipliers_trusted(branch, b)) {
       if (settings_.detect_period_doubling &&
           std::abs(count_flip(a.floquet.values) - count_flip(b.floquet.values)) == 1) {
         // psi = det(M + I) with each factor scaled into the unit disc, (mu + 1)/(1 + |mu|):
@@ -284,6 +285,23 @@ class OrbitTracer {
     for (Found& f : found) add(branch, f.m, f.type, std::move(f.data));
   }
 
+  // The multipliers of an autonomous orbit are trusted while the trivial one is at 1 to
+  // floquet_tolerance; the first orbit where that fails is reported once in the warnings.
+  bool multipliers_trusted(OrbitBranch& branch, const Monitored& m) {
+    if (!m.floquet.autonomous || m.floquet.trivial_error <= settings_.floquet_tolerance)
+      return true;
+    if (!warned_inaccurate_) {
+      warned_inaccurate_ = true;
+      branch.warnings.push_back("Floquet multipliers inaccurate from " + parameter_name() + " = " +
+                                num(parameter(m.point)) + ", period " +
+                                num(stage_.problem->period(m.point.u)) +
+                                " on (|mu_trivial - 1| = " + num(m.floquet.trivial_error) +
+                                " > floquet_tolerance " + num(settings_.floquet_tolerance) +
+                                "): period doublings and Neimark-Sacker points not detected there");
+    }
+    return false;
+  }
+
   // Re-equidistribute the mesh at the current point; the tangent is interpolated too.
   void remesh(ArcPoint& a) {
     PeriodicOrbit orbit = stage_.problem->unpack(a.u);
@@ -314,6 +332,7 @@ class OrbitTracer {
   int free_;
   const OrbitSettings& settings_;
   Stage stage_;
+  bool warned_inaccurate_ = false;
 };
 
 }  // namespace

@@ -208,6 +208,23 @@ class ShootingTracer {
     branch.special_points.push_back({PointType::End, branch.points.size() - 1, "EP", {}});
   }
 
+  // As for collocation (OrbitSettings::floquet_tolerance): PD and NS only where the trivial
+  // multiplier is at 1; the first orbit where it is not is reported once in the warnings.
+  bool multipliers_trusted(OrbitBranch& branch, const Monitored& m) {
+    if (!m.floquet.autonomous || m.floquet.trivial_error <= settings_.floquet_tolerance)
+      return true;
+    if (!warned_inaccurate_) {
+      warned_inaccurate_ = true;
+      branch.warnings.push_back("Floquet multipliers inaccurate from " + parameter_name() + " = " +
+                                num(parameter(m.point)) + ", period " +
+                                num(problem_.period(m.point.u)) +
+                                " on (|mu_trivial - 1| = " + num(m.floquet.trivial_error) +
+                                " > floquet_tolerance " + num(settings_.floquet_tolerance) +
+                                "): period doublings and Neimark-Sacker points not detected there");
+    }
+    return false;
+  }
+
   void detect_and_locate(OrbitBranch& branch, const Monitored& a, const Monitored& b) {
     struct Found {
       PointType type;
@@ -226,7 +243,8 @@ class ShootingTracer {
                       [&](const ArcPoint& q) { return q.tangent[n - 1]; });
       if (p) found.push_back({PointType::Fold, monitor(*p), {}});
     }
-    if (settings_.compute_floquet && a.floquet.values.size() && b.floquet.values.size()) {
+    if (settings_.compute_floquet && a.floquet.values.size() && b.floquet.values.size() &&
+        multipliers_trusted(branch, a) && multipliers_trusted(branch, b)) {
       const CVec& ma = a.floquet.values;
       const CVec& mb = b.floquet.values;
       if (settings_.detect_period_doubling) {
@@ -265,6 +283,7 @@ class ShootingTracer {
   double start_parameter_;
   MultipleShootingProblem problem_;
   PseudoArclength stepper_;
+  bool warned_inaccurate_ = false;
 };
 
 }  // namespace

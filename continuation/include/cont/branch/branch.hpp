@@ -78,6 +78,7 @@ struct Branch {
   std::string stop_reason;                 // "parameter bound p=...", "point budget", ...
   bool failed = false;                     // stopped by a numerical failure (points are kept)
   std::map<std::string, double> settings;  // numerical settings used (tolerances, steps)
+  std::vector<std::string> warnings;       // what limits the accuracy of some points
 
   /// Special points of one type, in branch order.
   std::vector<SpecialPoint> special(PointType type) const;

@@ -25,6 +25,12 @@ struct OrbitSettings {
   bool detect_neimark_sacker = true;   // a complex pair crosses the unit circle
   int adapt_mesh_every = 5;            // re-equidistribute the mesh every k steps (0: never)
   double max_period = std::numeric_limits<double>::infinity();  // stop when T exceeds it
+  /// Autonomous systems: period doublings and Neimark-Sacker points are detected only between
+  /// orbits whose trivial multiplier is this close to 1. Beyond, the multipliers have lost
+  /// their digits (e.g. an orbit near a homoclinic, where f(u(0)) and the unstable direction
+  /// are nearly parallel) and a sign change of a test function means nothing; the branch says
+  /// so in its warnings. Folds of cycles do not depend on the multipliers.
+  double floquet_tolerance = 1e-4;
   std::shared_ptr<const FloquetSolver> floquet;                 // default: PeriodicSchurFloquet
 };
 
