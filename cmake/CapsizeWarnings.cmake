@@ -12,6 +12,13 @@ if(CAPSIZE_SANITIZE)
   target_compile_options(capsize_build_flags INTERFACE -fsanitize=${CAPSIZE_SANITIZE}
                          -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(capsize_build_flags INTERFACE -fsanitize=${CAPSIZE_SANITIZE})
+  # UBSan's alignment and null checks double the compile time of Eigen-heavy code (every
+  # inlined coefficient access is instrumented) and add nothing here: a null dereference is a
+  # SEGV that ASan reports with its stack, and the sanitizer build keeps Eigen's assertions
+  # (no NDEBUG), which check the alignment of its fixed-size objects.
+  if(CAPSIZE_SANITIZE MATCHES "undefined" AND CAPSIZE_SANITIZE_SKIP)
+    target_compile_options(capsize_build_flags INTERFACE -fno-sanitize=${CAPSIZE_SANITIZE_SKIP})
+  endif()
 endif()
 
 function(capsize_target_defaults target)

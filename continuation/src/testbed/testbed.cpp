@@ -8,6 +8,20 @@
 
 namespace cont {
 
+// The one instantiation of each testbed model's AutoDiff code (declared extern in models.hpp).
+template class AutoDiffVectorField<testbed::Cusp>;
+template class AutoDiffVectorField<testbed::StuartLandau>;
+template class AutoDiffVectorField<testbed::Bautin>;
+template class AutoDiffVectorField<testbed::Mathieu>;
+template class AutoDiffVectorField<testbed::Roessler>;
+template class AutoDiffVectorField<testbed::BogdanovTakens>;
+template class AutoDiffVectorField<testbed::ExothermicReaction>;
+template class AutoDiffVectorField<testbed::Lorenz>;
+template class AutoDiffVectorField<testbed::Brusselator>;
+template class AutoDiffVectorField<testbed::Bratu>;
+template class AutoDiffVectorField<testbed::Duffing>;
+template class AutoDiffVectorField<testbed::Pendulum>;
+
 namespace {
 Vec zeros(int n) {
   return Vec::Zero(n);

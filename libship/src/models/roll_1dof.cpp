@@ -20,3 +20,5 @@ Roll1Dof::Roll1Dof(const RollCoefficients& coefficients)
     : coefficients_(coefficients), parameters_(roll_parameters(coefficients)) {}
 
 }  // namespace ship
+
+template class cont::AutoDiffVectorField<ship::Roll1Dof>;

@@ -100,3 +100,6 @@ std::vector<AveragedSteadyState> Roll1DofAveraged::steady_states(const cont::Vec
 }
 
 }  // namespace ship
+
+template class cont::AutoDiffVectorField<ship::Roll1DofSlowForm>;
+template class cont::AutoDiffVectorField<ship::Roll1DofAveraged>;

@@ -46,3 +46,5 @@ std::vector<cont::Vec> Surge1Dof::surf_riding_equilibria(const cont::Vec& p) con
 }
 
 }  // namespace ship
+
+template class cont::AutoDiffVectorField<ship::Surge1Dof>;

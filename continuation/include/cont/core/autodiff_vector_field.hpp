@@ -36,74 +36,12 @@ std::vector<int> colour_columns(const SpMat& pattern);
 template <class Model>
 class AutoDiffVectorField : public VectorField {
  public:
-  void rhs(double t, const Vec& x, const Vec& p, Vec& f) const override {
-    f.resize(this->dim());
-    model().evaluate(t, x, p, f);
-  }
-
-  void jacobian(double t, const Vec& x, const Vec& p, Mat& fx, Mat* fp) const override {
-    const int n = this->dim();
-    const int m = static_cast<int>(p.size());
-    const int directions = n + (fp ? m : 0);
-    fx.resize(n, n);
-    if (fp) fp->resize(n, m);
-    autodiff::ScalarVec xs(n), ps(m), fs(n);
-    for (int start = 0; start < directions; start += autodiff::kChunk) {
-      const int width = std::min(autodiff::kChunk, directions - start);
-      for (int i = 0; i < n; ++i) xs[i] = seeded(x[i], i - start, width);
-      for (int j = 0; j < m; ++j) ps[j] = seeded(p[j], n + j - start, width);
-      model().evaluate(t, xs, ps, fs);
-      for (int i = 0; i < n; ++i) {
-        const auto& d = fs[i].derivatives();
-        for (int k = 0; k < width; ++k) {
-          const int dir = start + k;
-          const double v = d.size() ? d[k] : 0.0;
-          if (dir < n) fx(i, dir) = v;
-          else (*fp)(i, dir - n) = v;
-        }
-      }
-    }
-  }
+  void rhs(double t, const Vec& x, const Vec& p, Vec& f) const override;
+  void jacobian(double t, const Vec& x, const Vec& p, Mat& fx, Mat* fp) const override;
 
   bool has_sparse_jacobian() const override { return !colour_.empty(); }
 
-  void sparse_jacobian(double t, const Vec& x, const Vec& p, SpMat& fx, Mat* fp) const override {
-    if (colour_.empty()) {
-      VectorField::sparse_jacobian(t, x, p, fx, fp);
-      return;
-    }
-    const int n = this->dim();
-    const int m = static_cast<int>(p.size());
-    const int colours = num_colours_;
-    const int directions = colours + (fp ? m : 0);
-    if (fp) fp->resize(n, m);
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(static_cast<std::size_t>(pattern_.nonZeros()));
-    autodiff::ScalarVec xs(n), ps(m), fs(n);
-    Mat compressed(n, std::min(autodiff::kChunk, directions));
-    for (int start = 0; start < directions; start += autodiff::kChunk) {
-      const int width = std::min(autodiff::kChunk, directions - start);
-      for (int i = 0; i < n; ++i) xs[i] = seeded(x[i], colour_[i] - start, width);
-      for (int j = 0; j < m; ++j) ps[j] = seeded(p[j], colours + j - start, width);
-      model().evaluate(t, xs, ps, fs);
-      for (int i = 0; i < n; ++i) {
-        const auto& d = fs[i].derivatives();
-        for (int k = 0; k < width; ++k) compressed(i, k) = d.size() ? d[k] : 0.0;
-      }
-      // Decompress: entry (i, j) of column j with colour c is compressed(i, c).
-      for (int j = 0; j < pattern_.outerSize(); ++j) {
-        const int k = colour_[j] - start;
-        if (k < 0 || k >= width) continue;
-        for (SpMat::InnerIterator it(pattern_, j); it; ++it)
-          entries.emplace_back(static_cast<int>(it.row()), j, compressed(it.row(), k));
-      }
-      if (fp)
-        for (int k = 0; k < width; ++k)
-          if (start + k >= colours) fp->col(start + k - colours) = compressed.col(k);
-    }
-    fx.resize(n, n);
-    fx.setFromTriplets(entries.begin(), entries.end());
-  }
+  void sparse_jacobian(double t, const Vec& x, const Vec& p, SpMat& fx, Mat* fp) const override;
 
  protected:
   /// Declare the structural nonzeros of df/dx (values ignored). Call from the model's constructor.
@@ -127,5 +65,83 @@ class AutoDiffVectorField : public VectorField {
   std::vector<int> colour_;
   int num_colours_ = 0;
 };
+
+// The derivative code is defined out of the class (not implicitly inline), so that a model's
+// header can declare `extern template class AutoDiffVectorField<Model>;` and one source file
+// instantiate it: the AutoDiff code of a model is then compiled once, not in every file that
+// uses the model.
+template <class Model>
+void AutoDiffVectorField<Model>::rhs(double t, const Vec& x, const Vec& p, Vec& f) const {
+  f.resize(this->dim());
+  model().evaluate(t, x, p, f);
+}
+
+template <class Model>
+void AutoDiffVectorField<Model>::jacobian(double t, const Vec& x, const Vec& p, Mat& fx,
+                                          Mat* fp) const {
+  const int n = this->dim();
+  const int m = static_cast<int>(p.size());
+  const int directions = n + (fp ? m : 0);
+  fx.resize(n, n);
+  if (fp) fp->resize(n, m);
+  autodiff::ScalarVec xs(n), ps(m), fs(n);
+  for (int start = 0; start < directions; start += autodiff::kChunk) {
+    const int width = std::min(autodiff::kChunk, directions - start);
+    for (int i = 0; i < n; ++i) xs[i] = seeded(x[i], i - start, width);
+    for (int j = 0; j < m; ++j) ps[j] = seeded(p[j], n + j - start, width);
+    model().evaluate(t, xs, ps, fs);
+    for (int i = 0; i < n; ++i) {
+      const auto& d = fs[i].derivatives();
+      for (int k = 0; k < width; ++k) {
+        const int dir = start + k;
+        const double v = d.size() ? d[k] : 0.0;
+        if (dir < n)
+          fx(i, dir) = v;
+        else
+          (*fp)(i, dir - n) = v;
+      }
+    }
+  }
+}
+
+template <class Model>
+void AutoDiffVectorField<Model>::sparse_jacobian(double t, const Vec& x, const Vec& p, SpMat& fx,
+                                                 Mat* fp) const {
+  if (colour_.empty()) {
+    VectorField::sparse_jacobian(t, x, p, fx, fp);
+    return;
+  }
+  const int n = this->dim();
+  const int m = static_cast<int>(p.size());
+  const int colours = num_colours_;
+  const int directions = colours + (fp ? m : 0);
+  if (fp) fp->resize(n, m);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(pattern_.nonZeros()));
+  autodiff::ScalarVec xs(n), ps(m), fs(n);
+  Mat compressed(n, std::min(autodiff::kChunk, directions));
+  for (int start = 0; start < directions; start += autodiff::kChunk) {
+    const int width = std::min(autodiff::kChunk, directions - start);
+    for (int i = 0; i < n; ++i) xs[i] = seeded(x[i], colour_[i] - start, width);
+    for (int j = 0; j < m; ++j) ps[j] = seeded(p[j], colours + j - start, width);
+    model().evaluate(t, xs, ps, fs);
+    for (int i = 0; i < n; ++i) {
+      const auto& d = fs[i].derivatives();
+      for (int k = 0; k < width; ++k) compressed(i, k) = d.size() ? d[k] : 0.0;
+    }
+    // Decompress: entry (i, j) of column j with colour c is compressed(i, c).
+    for (int j = 0; j < pattern_.outerSize(); ++j) {
+      const int k = colour_[j] - start;
+      if (k < 0 || k >= width) continue;
+      for (SpMat::InnerIterator it(pattern_, j); it; ++it)
+        entries.emplace_back(static_cast<int>(it.row()), j, compressed(it.row(), k));
+    }
+    if (fp)
+      for (int k = 0; k < width; ++k)
+        if (start + k >= colours) fp->col(start + k - colours) = compressed.col(k);
+  }
+  fx.resize(n, n);
+  fx.setFromTriplets(entries.begin(), entries.end());
+}
 
 }  // namespace cont

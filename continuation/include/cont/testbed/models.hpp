@@ -304,3 +304,20 @@ class Pendulum final : public AutoDiffVectorField<Pendulum> {
 };
 
 }  // namespace cont::testbed
+
+// The AutoDiff code of these models is compiled once, in testbed.cpp
+// (see cont/core/autodiff_vector_field.hpp).
+namespace cont {
+extern template class AutoDiffVectorField<testbed::Cusp>;
+extern template class AutoDiffVectorField<testbed::StuartLandau>;
+extern template class AutoDiffVectorField<testbed::Bautin>;
+extern template class AutoDiffVectorField<testbed::Mathieu>;
+extern template class AutoDiffVectorField<testbed::Roessler>;
+extern template class AutoDiffVectorField<testbed::BogdanovTakens>;
+extern template class AutoDiffVectorField<testbed::ExothermicReaction>;
+extern template class AutoDiffVectorField<testbed::Lorenz>;
+extern template class AutoDiffVectorField<testbed::Brusselator>;
+extern template class AutoDiffVectorField<testbed::Bratu>;
+extern template class AutoDiffVectorField<testbed::Duffing>;
+extern template class AutoDiffVectorField<testbed::Pendulum>;
+}  // namespace cont

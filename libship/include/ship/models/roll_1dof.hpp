@@ -88,3 +88,6 @@ class Roll1Dof : public cont::AutoDiffVectorField<Roll1Dof> {
 };
 
 }  // namespace ship
+
+// Its AutoDiff code is compiled once, in roll_1dof.cpp (see cont/core/autodiff_vector_field.hpp).
+extern template class cont::AutoDiffVectorField<ship::Roll1Dof>;

@@ -147,3 +147,8 @@ class Roll1DofAveraged : public cont::AutoDiffVectorField<Roll1DofAveraged> {
 };
 
 }  // namespace ship
+
+// Its AutoDiff code is compiled once, in roll_1dof_averaged.cpp (see
+// cont/core/autodiff_vector_field.hpp).
+extern template class cont::AutoDiffVectorField<ship::Roll1DofSlowForm>;
+extern template class cont::AutoDiffVectorField<ship::Roll1DofAveraged>;

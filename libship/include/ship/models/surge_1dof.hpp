@@ -88,3 +88,6 @@ class Surge1Dof : public cont::AutoDiffVectorField<Surge1Dof> {
 };
 
 }  // namespace ship
+
+// Its AutoDiff code is compiled once, in surge_1dof.cpp (see cont/core/autodiff_vector_field.hpp).
+extern template class cont::AutoDiffVectorField<ship::Surge1Dof>;
