@@ -101,56 +101,25 @@ void PeriodicOrbitProblem::accept(const Vec& u) {
 PeriodicOrbitProblem::IntervalTerms PeriodicOrbitProblem::interval(const Mat& U, double T,
                                                                    const Vec& p, int j,
                                                                    bool derivatives) const {
-  const auto& mesh = reference_.mesh;
-  const int m = mesh.degree();
-  const double h = mesh.width(j);
-  const Mat local = U.middleCols(j * m, m + 1);
-  const Mat X = local * mesh.basis_at_gauss().transpose();       // n x m, u at Gauss points
-  const Mat dX = local * mesh.slope_at_gauss().transpose() / h;  // n x m, du/dtau
   const int nfree = static_cast<int>(free_.size());
-  IntervalTerms terms;
-  terms.residual.resize(n_, m);
-  if (derivatives) {
-    terms.du = Mat::Zero(n_ * m, n_ * (m + 1));
-    terms.dT = Mat::Zero(n_ * m, 1);
-    terms.dp = Mat::Zero(n_ * m, nfree);
-  }
-  // For forced systems the period follows the parameters: dT/dp by central differences of
-  // VectorField::forcing_period (an explicit formula in every model).
-  Vec dT_dp = Vec::Zero(nfree);
-  if (!autonomous_ && derivatives)
+  // For forced systems the period follows the parameters: d r / d p_q gains dT/dp_q d r / d T,
+  // dT/dp by central differences of VectorField::forcing_period (an explicit formula in every
+  // model).
+  const bool chain_rule = !autonomous_ && nfree > 0;
+  IntervalTerms terms =
+      collocation_interval(field_, reference_.mesh, U, T, p, free_, j, derivatives,
+                           derivatives && (autonomous_ || chain_rule), !autonomous_);
+  if (!derivatives) return terms;
+  if (!autonomous_) {
     for (int q = 0; q < nfree; ++q) {
       Vec pp = p, pm = p;
       const double hp = time_derivative_step(p[free_[static_cast<std::size_t>(q)]]);
       pp[free_[static_cast<std::size_t>(q)]] += hp;
       pm[free_[static_cast<std::size_t>(q)]] -= hp;
-      dT_dp[q] = (forcing_period(pp) - forcing_period(pm)) / (2 * hp);
+      const double dT_dp = (forcing_period(pp) - forcing_period(pm)) / (2 * hp);
+      terms.dp.col(q) += dT_dp * terms.dT.col(0);
     }
-  Vec f(n_), fplus(n_), fminus(n_);
-  Mat fx, fp;
-  for (int k = 0; k < m; ++k) {
-    const double tau = mesh.mesh()[j] + h * mesh.gauss().nodes[k];
-    const double t = T * tau;
-    const Vec x = X.col(k);
-    field_.rhs(t, x, p, f);
-    terms.residual.col(k) = dX.col(k) - T * f;
-    if (!derivatives) continue;
-    field_.jacobian(t, x, p, fx, nfree ? &fp : nullptr);
-    for (int i = 0; i <= m; ++i)
-      terms.du.block(k * n_, i * n_, n_, n_) =
-          (mesh.slope_at_gauss()(k, i) / h) * Mat::Identity(n_, n_) -
-          (T * mesh.basis_at_gauss()(k, i)) * fx;
-    if (autonomous_) terms.dT.block(k * n_, 0, n_, 1) = -f;
-    Vec ft = Vec::Zero(n_);
-    if (!autonomous_ && nfree) {
-      const double ht = time_derivative_step(t);
-      field_.rhs(t + ht, x, p, fplus);
-      field_.rhs(t - ht, x, p, fminus);
-      ft = (fplus - fminus) / (2 * ht);
-    }
-    for (int q = 0; q < nfree; ++q)
-      terms.dp.block(k * n_, q, n_, 1) =
-          -T * fp.col(free_[static_cast<std::size_t>(q)]) - dT_dp[q] * (f + T * tau * ft);
+    terms.dT = Mat::Zero(terms.du.rows(), 1);  // no period unknown
   }
   return terms;
 }

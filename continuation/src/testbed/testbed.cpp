@@ -1,5 +1,6 @@
 #include "cont/testbed/testbed.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cont/core/errors.hpp"
@@ -68,6 +69,22 @@ const std::vector<TestbedModel>& testbed_models() {
     m.push_back({"bratu", "Bratu problem -u'' = lambda exp(u), N interior points (sparse): fold",
                  "lambda", true, 100, [](int n) { return std::make_unique<testbed::Bratu>(n); },
                  [](const VectorField& f, const Vec&) { return zeros(f.dim()); }});
+    // Periodically forced and rotating systems (periodic orbits, shooting).
+    m.push_back({"duffing",
+                 "forced damped Duffing x'' + delta x' + alpha x + beta x^3 = gamma cos(omega t)",
+                 "alpha", false, 0, [](int) { return std::make_unique<testbed::Duffing>(); },
+                 [](const VectorField&, const Vec& p) {
+                   Vec x(2);  // unforced (gamma = 0): the bottom of the right well
+                   x << (p[1] < 0 ? std::sqrt(-p[1] / p[2]) : 0.0), 0.0;
+                   return x;
+                 }});
+    m.push_back({"pendulum", "damped pendulum with torque x'' + a x' + sin x = g (x an angle)", "g",
+                 false, 0, [](int) { return std::make_unique<testbed::Pendulum>(); },
+                 [](const VectorField&, const Vec& p) {
+                   Vec x(2);  // the stable equilibrium sin x = g (|g| < 1)
+                   x << std::asin(std::clamp(p[1], -1.0, 1.0)), 0.0;
+                   return x;
+                 }});
     return m;
   }();
   return models;

@@ -16,6 +16,7 @@
 
 #include "cont/core/vector_field.hpp"
 #include "cont/core/zero_problem.hpp"
+#include "cont/periodic/collocation_segment.hpp"
 #include "cont/periodic/periodic_orbit.hpp"
 
 namespace cont {
@@ -53,13 +54,9 @@ class PeriodicOrbitProblem final : public ZeroProblem {
   void condensed_blocks(const Vec& u, std::vector<Mat>& A, std::vector<Mat>& B) const;
 
  private:
-  // Collocation residuals and derivative blocks of interval j at the unknowns u.
-  struct IntervalTerms {
-    Mat residual;  // n x NCOL (column k: Gauss point k)
-    Mat du;        // (n NCOL) x (n (NCOL + 1)), d residual / d u_{j,i}
-    Mat dT;        // (n NCOL) x 1
-    Mat dp;        // (n NCOL) x nfree
-  };
+  // Collocation residuals and derivative blocks of interval j at the unknowns u
+  // (collocation_segment.hpp, with the forced period's dependence on the parameters).
+  using IntervalTerms = CollocationIntervalTerms;
   IntervalTerms interval(const Mat& U, double T, const Vec& p, int j, bool derivatives) const;
   double forcing_period(const Vec& p) const;
 

@@ -2,6 +2,8 @@
 // The textbook models of the testbed (see testbed.hpp), as concrete VectorFields so tests and
 // users can construct them directly. All are templated over the scalar type: exact Jacobians.
 
+#include <cmath>
+
 #include "cont/core/autodiff_vector_field.hpp"
 
 namespace cont::testbed {
@@ -239,6 +241,66 @@ class Bratu final : public AutoDiffVectorField<Bratu> {
  private:
   int n_;
   Parameters parameters_{{"lambda", 0.0, "-", "Frank-Kamenetskii / Bratu parameter"}};
+};
+
+// --- Periodically forced and rotating test systems (periodic orbits by shooting and
+// collocation). ---
+
+/// Forced damped Duffing oscillator x'' + delta x' + alpha x + beta x^3 = gamma cos(omega t),
+/// state (x, v = x'). Periodically forced: forcing period 2 pi / omega. For alpha < 0 < beta a
+/// double well (equilibria x = +-sqrt(-alpha / beta) at gamma = 0); the in-well period-1 orbit
+/// period-doubles as gamma grows (Holmes 1979; Guckenheimer & Holmes 1983, sec. 2.2).
+/// Defaults: delta = 0.3, alpha = -1, beta = 1, gamma = 0, omega = 1.2.
+class Duffing final : public AutoDiffVectorField<Duffing> {
+ public:
+  std::string name() const override { return "duffing"; }
+  int dim() const override { return 2; }
+  const Parameters& parameters() const override { return parameters_; }
+  std::vector<std::string> state_names() const override { return {"x", "v"}; }
+  std::optional<double> forcing_period(const Vec& p) const override {
+    return 2.0 * 3.14159265358979323846 / p[4];
+  }
+  template <class S>
+  void evaluate(double t, const Eigen::Matrix<S, -1, 1>& x, const Eigen::Matrix<S, -1, 1>& p,
+                Eigen::Matrix<S, -1, 1>& f) const {
+    using std::cos;
+    f[0] = x[1];
+    f[1] = -p[0] * x[1] - p[1] * x[0] - p[2] * x[0] * x[0] * x[0] + p[3] * cos(p[4] * t);
+  }
+
+ private:
+  Parameters parameters_{{"delta", 0.3, "-", "linear damping coefficient"},
+                         {"alpha", -1.0, "-", "linear stiffness (negative: double well)"},
+                         {"beta", 1.0, "-", "cubic stiffness"},
+                         {"gamma", 0.0, "-", "forcing amplitude"},
+                         {"omega", 1.2, "rad/s", "forcing angular frequency"}};
+};
+
+/// Damped pendulum driven by a constant torque x'' + a x' + sin x = g, state (x, v = x'), x an
+/// angle (periodic coordinate of period 2 pi). Equilibria sin x = g for |g| < 1 (saddle-node at
+/// g = 1). Rotations x(T) = x(0) + 2 pi exist for g above the heteroclinic threshold g_c(a),
+/// where the period blows up; for small a, g_c ~ 4 a / pi (Melnikov; energy balance on the
+/// undamped separatrix v = 2 cos(x / 2)). Every rotation satisfies 2 pi g = a int_0^T v^2 dt.
+class Pendulum final : public AutoDiffVectorField<Pendulum> {
+ public:
+  std::string name() const override { return "pendulum"; }
+  int dim() const override { return 2; }
+  const Parameters& parameters() const override { return parameters_; }
+  std::vector<std::string> state_names() const override { return {"x", "v"}; }
+  std::vector<PeriodicCoordinate> periodic_coordinates() const override {
+    return {{0, 2.0 * 3.14159265358979323846}};
+  }
+  template <class S>
+  void evaluate(double, const Eigen::Matrix<S, -1, 1>& x, const Eigen::Matrix<S, -1, 1>& p,
+                Eigen::Matrix<S, -1, 1>& f) const {
+    using std::sin;
+    f[0] = x[1];
+    f[1] = p[1] - p[0] * x[1] - sin(x[0]);
+  }
+
+ private:
+  Parameters parameters_{{"a", 0.1, "1/s", "damping coefficient"},
+                         {"g", 0.5, "1/s^2", "constant torque (per unit inertia)"}};
 };
 
 }  // namespace cont::testbed
