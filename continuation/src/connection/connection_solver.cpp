@@ -217,7 +217,11 @@ ConnectingOrbit lengthen_connection(const VectorField& field, const ConnectingOr
   const Saddle source = analyse_saddle(field, orbit.source, p);
   const Saddle target = analyse_saddle(field, orbit.target, p);
   const double lambda_u = source.leading_unstable_rate, mu_s = target.leading_stable_rate;
-  const Vec d0 = orbit.start() - orbit.source, d1 = orbit.end() - orbit.target;
+  // x(T) - x1* lies in E^s(x1*) up to the Newton tolerance; the residual unstable component,
+  // amplified by exp(lambda_u t) over the extension, is removed.
+  const Vec d0 = orbit.start() - orbit.source;
+  Vec d1 = orbit.end() - orbit.target;
+  if (target.unstable) d1 -= target.unstable->right * target.unstable->left.dot(d1);
   // Split the extension so that the two new end distances are equal:
   // |d0| exp(-lambda_u a) = |d1| exp(mu_s (dT - a)).
   const double dT = T_new - orbit.T;
