@@ -1,0 +1,106 @@
+#include "ship/waves/scatter_table.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "cont/core/errors.hpp"
+
+namespace ship {
+
+namespace {
+std::string trim(std::string_view s) {
+  std::size_t a = 0, b = s.size();
+  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
+  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
+  return std::string(s.substr(a, b - a));
+}
+std::vector<std::string> cells_of(std::string_view line) {
+  std::vector<std::string> c;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= line.size(); ++i)
+    if (i == line.size() || line[i] == ',') {
+      c.push_back(trim(line.substr(start, i - start)));
+      start = i + 1;
+    }
+  return c;
+}
+}  // namespace
+
+ScatterTable parse_scatter_table_csv(std::string_view text, std::string_view source) {
+  ScatterTable t;
+  t.source = std::string(source);
+  const auto fail = [&](std::size_t row, std::size_t col, const std::string& why) {
+    throw cont::InputError(
+        t.source,
+        "row " + std::to_string(row) + (col ? ", column " + std::to_string(col) : std::string()),
+        why);
+  };
+  const auto number = [&](const std::string& cell, std::size_t row, std::size_t col,
+                          const char* what) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(cell, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (cell.empty() || used != cell.size() || !std::isfinite(v))
+      fail(row, col, std::string("expected a finite number (") + what + "), got \"" + cell + "\"");
+    return v;
+  };
+  std::vector<std::pair<std::size_t, std::vector<std::string>>> rows;
+  std::size_t line_no = 0, pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    ++line_no;
+    const std::string line = trim(text.substr(pos, end - pos));
+    if (!line.empty() && line[0] != '#') rows.emplace_back(line_no, cells_of(line));
+    if (end == text.size()) break;
+    pos = end + 1;
+  }
+  if (rows.size() < 2)
+    throw cont::InputError(t.source, "header",
+                           "expected a header row of T_z classes and at least one H_s row");
+  const auto& [hrow, header] = rows.front();
+  if (header.size() < 2) fail(hrow, 0, "the header needs a label and at least one T_z class");
+  for (std::size_t c = 1; c < header.size(); ++c) {
+    const double tz = number(header[c], hrow, c + 1, "T_z class centre [s]");
+    if (!(tz > 0.0)) fail(hrow, c + 1, "T_z must be positive");
+    if (!t.zero_crossing_periods.empty() && !(tz > t.zero_crossing_periods.back()))
+      fail(hrow, c + 1, "T_z classes must increase strictly");
+    t.zero_crossing_periods.push_back(tz);
+  }
+  const std::size_t nt = t.zero_crossing_periods.size();
+  t.occurrences.resize(static_cast<Eigen::Index>(rows.size() - 1), static_cast<Eigen::Index>(nt));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& [row, cells] = rows[i];
+    if (cells.size() != nt + 1)
+      fail(row, 0,
+           "ragged table: " + std::to_string(cells.size()) + " cells but the header has " +
+               std::to_string(nt + 1));
+    const double hs = number(cells[0], row, 1, "H_s class centre [m]");
+    if (!(hs > 0.0)) fail(row, 1, "H_s must be positive");
+    if (!t.significant_heights.empty() && !(hs > t.significant_heights.back()))
+      fail(row, 1, "H_s classes must increase strictly");
+    t.significant_heights.push_back(hs);
+    for (std::size_t j = 0; j < nt; ++j) {
+      const double v = number(cells[j + 1], row, j + 2, "occurrences");
+      if (v < 0.0) fail(row, j + 2, "occurrences must not be negative");
+      t.occurrences(static_cast<Eigen::Index>(i - 1), static_cast<Eigen::Index>(j)) = v;
+    }
+  }
+  if (!(t.total() > 0.0))
+    throw cont::InputError(t.source, "occurrences", "all occurrences are zero");
+  return t;
+}
+
+ScatterTable read_scatter_table_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw cont::InputError(path, "scatter table", "cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scatter_table_csv(text.str(), path);
+}
+
+}  // namespace ship
