@@ -12,9 +12,10 @@ namespace {
 
 TEST(BuiltinShips, Names) {
   const auto names = ship::builtin_ship_names();
-  ASSERT_GE(names.size(), 2u);
-  EXPECT_NE(std::find(names.begin(), names.end(), "a2-purse-seiner"), names.end());
-  EXPECT_NE(std::find(names.begin(), names.end(), "box-barge"), names.end());
+  ASSERT_GE(names.size(), 5u);
+  for (const char* n :
+       {"a2-purse-seiner", "box-barge", "ittc-container", "son-nomoto-container", "wigley"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 
 TEST(BuiltinShips, A2ParticularsFromSeed001) {
@@ -42,8 +43,10 @@ TEST(BuiltinShips, A2ParticularsFromSeed001) {
 TEST(BuiltinShips, CalmWaterSpeedMonotoneInPropellerRate) {
   for (const auto& name : ship::builtin_ship_names()) {
     const ship::Ship s = ship::load_ship(name);
+    // Up to Fn 0.5: within every ship's resistance fit (ittc-container's ends at 0.6).
+    const double n_max = ship::propeller_rate_for_froude_number(s, 0.5);
     double previous = 0.0;
-    for (double n = 0.5; n <= 12.0; n += 0.25) {
+    for (double n = 0.05 * n_max; n <= n_max; n += 0.05 * n_max) {
       const double fn = ship::nominal_froude_number(s, n);
       EXPECT_GT(fn, previous) << name << " n = " << n;
       previous = fn;

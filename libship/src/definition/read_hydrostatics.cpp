@@ -3,7 +3,10 @@
 
 #include <limits>
 
+#include "cont/core/errors.hpp"
+#include "ship/hydrostatics/floating_equilibrium.hpp"
 #include "ship/hydrostatics/righting_lever.hpp"
+#include "ship/hydrostatics/water_surface.hpp"
 #include "ship_file_parts.hpp"
 
 namespace ship::detail {
@@ -31,21 +34,45 @@ void derive_hydrostatics(const TomlTable& pt, const Particulars& p, const HullGe
     lcg = p.lcb;
     rec.derived("particulars.lcg", lcg, "m", "LCB (G above B at the given draughts)");
   }
+  // Where the hull floats upright with the given mass and LCG (KG does not matter at zero heel):
+  // the geometry up to the deck need not carry the displacement exactly at the design draughts
+  // (Lewis sections, offsets), and GM belongs to the floating waterline.
+  double km = u.km_transverse;
+  {
+    const Loading g{p.displacement, lcg, u.km_transverse};
+    try {
+      const FloatingEquilibrium eq = floating_equilibrium(
+          integrator, g, 0.0, WaterSurface{},
+          attitude_from_draughts(g, p.length_bp, p.draught_aft, p.draught_fore));
+      const auto [aft, fore] = draughts_of(g, eq.attitude, p.length_bp);
+      const UprightHydrostatics f = upright_hydrostatics(integrator, p.length_bp, aft, fore);
+      km = f.km_transverse;
+      const std::string how = "of the free-floating upright hull (displacement and LCG)";
+      rec.derived("hydrostatics.floating_draught_aft", aft, "m", "draught at the AP " + how);
+      rec.derived("hydrostatics.floating_draught_fore", fore, "m", "draught at the FP " + how);
+      rec.derived("hydrostatics.km_floating", km, "m", "KB + BM " + how);
+    } catch (const cont::NumericalError& e) {
+      throw cont::InputError(pt.source(), "particulars.displacement",
+                             std::string("the hull up to the deck cannot float upright with this "
+                                         "displacement and LCG (") +
+                                 e.what() + ")");
+    }
+  }
   if (p.gm) {
-    kg = u.km_transverse - *p.gm;
+    kg = km - *p.gm;
     if (!(kg > 0.0))
-      pt.fail("gm", "GM = " + fmt(*p.gm) + " m exceeds the hull's KM = " + fmt(u.km_transverse) +
+      pt.fail("gm", "GM = " + fmt(*p.gm) + " m exceeds the hull's KM = " + fmt(km) +
                         " m (G would lie below the keel)");
     rec.derived("hydrostatics.kg_fluid", kg, "m",
-                "KM - particulars.gm: the height of G that gives the hull the given GM (includes "
-                "any free-surface correction); used for GZ");
+                "hydrostatics.km_floating - particulars.gm: the height of G that gives the "
+                "floating hull the given GM (includes any free-surface correction); used for GZ");
     if (p.kg)
       rec.derived("hydrostatics.kg_difference", kg - *p.kg, "m",
                   "hydrostatics.kg_fluid - particulars.kg: a free-surface correction, or the "
                   "error of the hull's KM where the hull is estimated");
   } else if (p.kg) {
     kg = *p.kg;
-    rec.derived("hydrostatics.gm", u.km_transverse - kg, "m", "KM - particulars.kg");
+    rec.derived("hydrostatics.gm", km - kg, "m", "hydrostatics.km_floating - particulars.kg");
   } else {
     kg = std::numeric_limits<double>::quiet_NaN();
   }

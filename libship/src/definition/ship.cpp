@@ -33,6 +33,12 @@ Attitude Ship::design_attitude() const {
                                 d_.particulars.draught_fore);
 }
 
+std::optional<double> Ship::manoeuvring_derivative(const std::string& key) const {
+  const auto it = d_.dynamics.manoeuvring.find(key);
+  if (it == d_.dynamics.manoeuvring.end()) return std::nullopt;
+  return it->second;
+}
+
 const Coefficient* Ship::find_coefficient(const std::string& key) const {
   for (const auto& c : d_.coefficients)
     if (c.key == key) return &c;

@@ -7,13 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "cont/core/errors.hpp"
 #include "ship/detail/builtin_ships.hpp"
 #include "ship/forces/holtrop_mennen.hpp"
-#include "ship/forces/surge_added_mass.hpp"
 #include "ship/hull/form_coefficients.hpp"
 #include "ship/hull/sectional_area_curve.hpp"
 #include "ship/propulsion/holtrop_propulsion_factors.hpp"
@@ -48,9 +48,10 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view) {
         source, "line " + std::to_string(where.line) + ", column " + std::to_string(where.column),
         "not valid TOML: " + std::string(e.description()));
   }
-  const TomlTable root(root_table, "", source,
-                       {"name", "description", "water", "particulars", "hull", "resistance",
-                        "propeller", "added_mass", "sources"});
+  const TomlTable root(
+      root_table, "", source,
+      {"name", "description", "water", "particulars", "hull", "resistance", "propeller",
+       "added_mass", "loading", "rudder", "autopilot", "roll_damping", "manoeuvring", "sources"});
 
   // [sources]: where given values come from (shown by `capsize ship check`).
   std::map<std::string, std::string> notes;
@@ -491,22 +492,14 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view) {
   rec.derived("propeller.tau1", tp.tau1, "N s^2/m", "count (1 - t_P)(1 - w_P) rho D^3 k1");
   rec.derived("propeller.tau2", tp.tau2, "N s^2/m^2", "count (1 - t_P)(1 - w_P)^2 rho D^2 k2");
 
-  // [added_mass] --------------------------------------------------------------------------
-  std::optional<double> mx;
-  if (auto am = root.table("added_mass", {"surge"})) {
-    mx = am->number("surge");
-    if (mx && *mx < 0.0) am->fail("surge", "must not be negative [kg], got " + fmt(*mx));
-  }
-  if (mx) {
-    data.surge_added_mass = *mx;
-    rec.given("added_mass.surge", *mx, "kg");
-  } else {
-    const double k1 = lamb_longitudinal_added_mass_coefficient(L / B);
-    data.surge_added_mass = k1 * p.displacement;
-    rec.estimated("added_mass.surge", data.surge_added_mass, "kg",
-                  "Lamb (1932, art. 373) prolate spheroid k1 = " + fmt(k1, 4) +
-                      " at L/B = " + fmt(L / B, 4) + ", m_x = k1 m");
-  }
+  // [loading], [added_mass], [rudder], [autopilot], [roll_damping], [manoeuvring] ------------
+  double gm = std::numeric_limits<double>::quiet_NaN();
+  if (p.gm)
+    gm = *p.gm;
+  else if (const Coefficient* c = rec.find("hydrostatics.gm"))
+    gm = c->value;
+  data.dynamics = read_dynamics(root, p, rho, gm, rec);
+  data.surge_added_mass = data.dynamics.inertia.surge_added_mass;
 
   rec.check_notes_used(source);
   data.coefficients = rec.take();

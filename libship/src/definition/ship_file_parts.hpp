@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cont/core/errors.hpp"
+#include "ship/definition/dynamics.hpp"
 #include "ship/definition/particulars.hpp"
 #include "ship/definition/provenance.hpp"
 #include "ship/hull/hull.hpp"
@@ -78,6 +79,11 @@ class Record {
                                "names no value given in this file; [sources] keys are dotted keys "
                                "of given values, e.g. \"particulars.length_bp\"");
   }
+  const Coefficient* find(const std::string& key) const {
+    for (const auto& c : list_)
+      if (c.key == key) return &c;
+    return nullptr;
+  }
   std::vector<Coefficient> take() { return std::move(list_); }
 
  private:
@@ -141,5 +147,10 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
 void derive_hydrostatics(const TomlTable& particulars, const Particulars& p,
                          const HullGeometry& geometry, double rho, Record& rec, double& lcg,
                          double& kg);
+
+/// Reads [loading], [added_mass], [rudder], [autopilot], [roll_damping] and [manoeuvring]
+/// (read_dynamics.cpp). `gm` is the metacentric height used for roll (NaN if unknown).
+Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, double gm,
+                       Record& rec);
 
 }  // namespace ship::detail

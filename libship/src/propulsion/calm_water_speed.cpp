@@ -64,26 +64,18 @@ double calm_water_speed(const Ship& ship, double rate) {
   const Resistance& r = ship.resistance();
   const auto g = [&](double u) { return tp(u, rate) - r(u); };
   if (g(0.0) <= 0.0) return 0.0;  // thrust at rest does not exceed the resistance at rest
-  // Bracket: march outwards in steps that double, then scan the last interval finely so that
-  // the first sign change (the speed reached from rest) is taken.
-  double lo = 0.0, hi = 0.25;
+  // Bracket the first sign change (the speed reached from rest): march in steps of
+  // sqrt(g L)/100 up to Fn = 2, so that a narrow dip of g (a fitted resistance polynomial turning
+  // over far beyond its range) is not stepped over, then in doubling steps.
+  const double fine = 0.01 * std::sqrt(kGravity * ship.length());
+  double lo = 0.0, hi = fine;
   while (g(hi) > 0.0) {
     lo = hi;
-    hi *= 2.0;
+    hi = hi < 200.0 * fine ? hi + fine : 2.0 * hi;
     if (hi > 1000.0)
       throw cont::NumericalError("calm_water_speed",
                                  "no speed up to 1000 m/s balances thrust and resistance at n = " +
-                                     fmt(rate) + " 1/s (doubling bracket search)");
-  }
-  // The previous bracket [lo/2, lo] had g > 0 at both ends; scan [lo, hi] in 64 steps.
-  const double step = (hi - lo) / 64.0;
-  for (int i = 1; i <= 64; ++i) {
-    const double u = lo + i * step;
-    if (g(u) <= 0.0) {
-      hi = u;
-      lo = u - step;
-      break;
-    }
+                                     fmt(rate) + " 1/s (marching bracket search)");
   }
   // Safeguarded Newton: accept the Newton step only inside the bracket, else bisect.
   double u = 0.5 * (lo + hi);

@@ -1,11 +1,13 @@
 #pragma once
-// A ship as the models see it: particulars, hull stations, resistance polynomial, propeller and
-// surge added mass, each number with its provenance (coefficients()). Built by load_ship() /
-// parse_ship() (definition/ship_file.hpp) from a TOML ship file; immutable afterwards.
+// A ship as the models see it: particulars, hull stations, resistance polynomial, propeller,
+// added masses, inertia, rudder, autopilot, roll damping and manoeuvring derivatives, each
+// number with its provenance (coefficients()). Built by load_ship() / parse_ship()
+// (definition/ship_file.hpp) from a TOML ship file; immutable afterwards.
 
 #include <string>
 #include <vector>
 
+#include "ship/definition/dynamics.hpp"
 #include "ship/definition/particulars.hpp"
 #include "ship/definition/provenance.hpp"
 #include "ship/forces/resistance.hpp"
@@ -32,6 +34,7 @@ class Ship {
     Resistance resistance;
     Propeller propeller;
     double surge_added_mass = 0.0;            // m_x [kg]
+    Dynamics dynamics;                        // inertia, rudder, autopilot, damping, derivatives
     double water_density = 1025.0;            // rho [kg/m^3]
     double kinematic_viscosity = 1.18831e-6;  // nu [m^2/s]
     std::vector<Coefficient> coefficients;
@@ -56,6 +59,13 @@ class Ship {
   double kinematic_viscosity() const { return d_.kinematic_viscosity; }  // nu [m^2/s]
 
   const Resistance& resistance() const { return d_.resistance; }
+  const Dynamics& dynamics() const { return d_.dynamics; }
+  const Inertia& inertia() const { return d_.dynamics.inertia; }
+  const Rudder& rudder() const { return d_.dynamics.rudder; }
+  const Autopilot& autopilot() const { return d_.dynamics.autopilot; }
+  const std::optional<RollDamping>& roll_damping() const { return d_.dynamics.roll_damping; }
+  /// A prime-system manoeuvring derivative ("Y_v", ...), or nullopt if the model has none.
+  std::optional<double> manoeuvring_derivative(const std::string& key) const;
   const Propeller& propeller() const { return d_.propeller; }
   const Hull& hull() const { return d_.hull; }
   const HullGeometry& geometry() const { return d_.geometry; }
