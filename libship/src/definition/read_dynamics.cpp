@@ -52,8 +52,7 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
       "loading", {"roll_radius_of_gyration", "pitch_radius_of_gyration", "yaw_radius_of_gyration"});
   Inertia& in = d.inertia;
   const std::string rule =
-      "rule of thumb of seakeeping practice (e.g. ITTC recommended procedure 7.5-02-07-02.1; "
-      "recalled, not checked)";
+      "rule of thumb of seakeeping practice (recalled, not checked against a published source)";
   // k_xx: given here, or settled with J_xx below (it depends on the roll period).
   const auto roll_radius_given =
       bounded(lo, "roll_radius_of_gyration", 0.0, B, "k_xx, at most B [m]", "m", rec);
