@@ -32,8 +32,9 @@ def main():
     ship = inputs.get("ship", "ship")
     length = inputs.get("length_m")
     method = inputs.get("method", "melnikov")
-    field = "fn_cr" if "fn_cr" in data else "fn_existence"
+    field = next(f for f in ("fn_cr", "fn_cr_exact", "fn_existence") if f in data)
     label = {"fn_cr": "critical nominal Froude number $Fn_{cr}$",
+             "fn_cr_exact": "critical nominal Froude number $Fn_{cr}$",
              "fn_existence": "nominal Froude number where surf-riding equilibria appear"}[field]
 
     r = np.array(data["lambda_over_l"])
@@ -41,6 +42,8 @@ def main():
     fn = np.array(data[field])
     rs, ss = np.unique(r), np.unique(s)
     title = {"melnikov": "Surf-riding threshold (Melnikov, SGISC Level 2)",
+             "exact": "Surf-riding threshold (exact: heteroclinic connection)",
+             "simulation": "Surf-riding threshold (time-domain simulations, bisection)",
              "existence": "Existence of surf-riding equilibria"}.get(method, method)
     title += f" — {ship}"
     if length:
@@ -67,7 +70,7 @@ def main():
                        linestyles="--")
             from matplotlib.lines import Line2D
             ax.legend([Line2D([], [], color="red", ls="--", lw=1.8)],
-                      [f"{'$Fn_{cr}$' if field == 'fn_cr' else 'Fn'} = 0.3: SGISC Level 1 criterion"],
+                      [f"{'Fn' if field == 'fn_existence' else '$Fn_{cr}$'} = 0.3: SGISC Level 1 criterion"],
                       loc="center right", fontsize=8, framealpha=0.85)
         if ss.max() >= BREAKING:
             ax.axhspan(BREAKING, ss.max(), facecolor="none", edgecolor="white", hatch="///",
@@ -82,6 +85,8 @@ def main():
         top.set_xlabel(r"wave celerity Froude number $c/\sqrt{gL}$  [-]")
         note = {"fn_cr": "Melnikov threshold: above $Fn_{cr}$ the ship surf-rides from every "
                          "initial state (uncoupled surge, regular following waves)",
+                "fn_cr_exact": "above $Fn_{cr}$ the ship surf-rides from every initial state "
+                               "(uncoupled surge, regular following waves)",
                 "fn_existence": "fold of the surge equilibria: above it surf-riding equilibria "
                                 "exist (uncoupled surge, regular following waves)"}[field]
         fig.text(0.01, 0.01, note, fontsize=7, color="0.3", va="bottom")

@@ -1,9 +1,15 @@
-// capsize surf-riding SHIP --lambda-over-l R --steepness S [--method melnikov|existence]
-//                     [--json] [--out DIR]
+// capsize surf-riding SHIP --lambda-over-l R --steepness S
+//                     [--method melnikov|exact|both|simulation|existence] [--json] [--out DIR]
 // R and S are numbers or inclusive ranges first:last:step (the SGISC grid is
 // --lambda-over-l 1.0:3.0:0.025 --steepness 0.03:0.15:0.0012).
 //   melnikov   critical nominal Froude number Fn_cr above which surf-riding occurs from every
 //              initial state (SGISC Level 2, analyses/surf_riding/melnikov.hpp)
+//   exact      the exact threshold: the heteroclinic connection of the crest saddle to its copy
+//              one wavelength on, bracketed by the manifold's fate and solved as a BVP
+//              (analyses/surf_riding/exact_threshold.hpp): keys fn_cr_exact and bracket
+//   both       exact and Melnikov side by side, with their difference
+//   simulation the brute-force reference: bisection on the outcome of time-domain simulations
+//              from an overtaken state (analyses/surf_riding/simulated_threshold.hpp), same keys
 //   existence  nominal Froude number where surf-riding equilibria are born (the fold of the
 //              surge equilibria, continued with the engine; analyses/surf_riding/existence.hpp)
 #include <algorithm>
@@ -18,8 +24,10 @@
 #include "analyses/io/output_directory.hpp"
 #include "analyses/io/plot_runner.hpp"
 #include "analyses/io/value_range.hpp"
+#include "analyses/surf_riding/exact_threshold.hpp"
 #include "analyses/surf_riding/existence.hpp"
 #include "analyses/surf_riding/melnikov.hpp"
+#include "analyses/surf_riding/simulated_threshold.hpp"
 #include "analyses/surf_riding/wave_checks.hpp"
 #include "command.hpp"
 #include "common.hpp"
@@ -32,6 +40,17 @@ namespace {
 
 constexpr const char* kGridCsv = "surf_riding_threshold.csv";
 constexpr const char* kChartPng = "surf_riding_threshold.png";
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// One case of --method exact|both|simulation: the exact (or simulated) threshold, and for
+// `both` the Melnikov value beside it.
+struct ThresholdCase {
+  double lambda_over_l = kNaN, steepness = kNaN, celerity = kNaN, surge_force_amplitude = kNaN;
+  double fn_existence = kNaN, fn_cr_exact = kNaN, bracket_lo = kNaN, bracket_hi = kNaN;
+  double n_cr = kNaN, u_cr = kNaN, fn_cr_melnikov = kNaN;
+  std::string fate_lo, fate_hi;
+  int evaluations = 0;  // manifolds grown (exact) or simulations run
+};
 
 class SurfRidingCommand : public Command {
  public:
@@ -43,15 +62,19 @@ class SurfRidingCommand : public Command {
     app.add_option("--steepness", steepness_text_,
                    "Wave steepness H/lambda (< 1/7): a number or first:last:step")
         ->required();
-    app.add_option("--method", method_, "melnikov (threshold, SGISC Level 2) or existence (fold)")
+    app.add_option("--method", method_,
+                   "melnikov (SGISC Level 2), exact (heteroclinic connection), both, simulation "
+                   "(brute-force reference) or existence (fold)")
         ->default_val("melnikov");
     output_.declare(app);
   }
 
   int run(const Invocation& invocation) override {
     analyses::Stopwatch clock;
-    if (method_ != "melnikov" && method_ != "existence")
-      throw cont::InputError("--method", method_, "unknown method; known: melnikov, existence");
+    if (method_ != "melnikov" && method_ != "existence" && method_ != "exact" &&
+        method_ != "both" && method_ != "simulation")
+      throw cont::InputError("--method", method_,
+                             "unknown method; known: melnikov, exact, both, simulation, existence");
     const auto lambdas = analyses::parse_value_range(lambda_text_, "--lambda-over-l");
     const auto steepness = analyses::parse_value_range(steepness_text_, "--steepness");
     for (double r : lambdas.values) analyses::check_lambda_over_l(r, "--lambda-over-l");
@@ -72,10 +95,16 @@ class SurfRidingCommand : public Command {
                       {"steepness", steepness_text_},
                       {"cases", lambdas.size() * steepness.size()}};
     const double setup_s = clock.seconds();
-    const int code = method_ == "melnikov" ? run_melnikov(invocation, ship, lambdas, steepness,
-                                                          single, out.get(), meta, clock, setup_s)
-                                           : run_existence(invocation, ship, lambdas, steepness,
-                                                           single, out.get(), meta, clock, setup_s);
+    int code = kExitOk;
+    if (method_ == "melnikov")
+      code = run_melnikov(invocation, ship, lambdas, steepness, single, out.get(), meta, clock,
+                          setup_s);
+    else if (method_ == "existence")
+      code = run_existence(invocation, ship, lambdas, steepness, single, out.get(), meta, clock,
+                           setup_s);
+    else
+      code =
+          run_exact(invocation, ship, lambdas, steepness, single, out.get(), meta, clock, setup_s);
     // After success only: an error stays the one line on stderr.
     if (code == kExitOk) warn_breaking(invocation, steepness);
     return code;
@@ -188,6 +217,170 @@ class SurfRidingCommand : public Command {
                     std::to_string(grid.cases.size()) +
                     " wave cases have no positive critical propeller rate "
                     "(NaN in the results)");
+    return kExitNumericalError;
+  }
+
+  ThresholdCase exact_case(const ship::Ship& ship, double r, double s) const {
+    const auto wave = ship::RegularWave::from_ratios(ship.length(), r, s);
+    ThresholdCase c;
+    c.lambda_over_l = r;
+    c.steepness = s;
+    c.celerity = wave.celerity();
+    if (method_ == "simulation") {
+      const auto t = analyses::simulated_surf_riding_threshold(ship, wave);
+      c.surge_force_amplitude = t.surge_force_amplitude;
+      c.fn_existence = t.fn_existence;
+      c.fn_cr_exact = t.fn_cr;
+      c.bracket_lo = t.bracket_lo;
+      c.bracket_hi = t.bracket_hi;
+      c.n_cr = t.n_cr;
+      c.u_cr = t.u_cr;
+      c.fate_lo = t.outcome_lo;
+      c.fate_hi = t.outcome_hi;
+      c.evaluations = t.simulations;
+    } else {
+      const auto t = analyses::exact_surf_riding_threshold(ship, wave);
+      c.surge_force_amplitude = t.surge_force_amplitude;
+      c.fn_existence = t.fn_existence;
+      c.fn_cr_exact = t.fn_cr;
+      c.bracket_lo = t.bracket_lo;
+      c.bracket_hi = t.bracket_hi;
+      c.n_cr = t.n_cr;
+      c.u_cr = t.u_cr;
+      c.fate_lo = t.fate_lo;
+      c.fate_hi = t.fate_hi;
+      c.evaluations = t.manifolds;
+    }
+    return c;
+  }
+
+  int run_exact(const Invocation& invocation, const ship::Ship& ship,
+                const analyses::ValueRange& lambdas, const analyses::ValueRange& steepness,
+                bool single, analyses::OutputDirectory* out, nlohmann::json& meta,
+                const analyses::Stopwatch& clock, double setup_s) {
+    const bool both = method_ == "both";
+    std::vector<ThresholdCase> cases;
+    cases.reserve(lambdas.size() * steepness.size());
+    std::size_t failures = 0;
+    std::string first_failure;
+    {
+      Progress progress(invocation.err, invocation.progress, "surf-riding " + method_,
+                        lambdas.size() * steepness.size());
+      for (double r : lambdas.values)
+        for (double s : steepness.values) {
+          try {
+            cases.push_back(exact_case(ship, r, s));
+          } catch (const cont::NumericalError& e) {
+            if (single) throw;
+            // A grid keeps going: this case is NaN in the output, counted, and exit code 3.
+            ThresholdCase c;
+            c.lambda_over_l = r;
+            c.steepness = s;
+            cases.push_back(c);
+            if (first_failure.empty()) first_failure = e.what();
+            ++failures;
+          }
+          progress.update(cases.size());
+        }
+    }
+    if (both) {
+      const auto grid = analyses::melnikov_surf_riding_grid(ship, lambdas.values, steepness.values);
+      for (std::size_t i = 0; i < cases.size(); ++i) cases[i].fn_cr_melnikov = grid.cases[i].fn_cr;
+    }
+    const double compute_s = clock.seconds() - setup_s;
+
+    analyses::GridTable table{"lambda_over_l", "steepness", lambdas.values, steepness.values, {}};
+    const auto field = [&](auto member) {
+      std::vector<double> v;
+      for (const auto& c : cases) v.push_back(c.*member);
+      return v;
+    };
+    using C = ThresholdCase;
+    table.add_field("celerity", field(&C::celerity));
+    table.add_field("surge_force_amplitude", field(&C::surge_force_amplitude));
+    table.add_field("fn_existence", field(&C::fn_existence));
+    table.add_field("n_cr_exact", field(&C::n_cr));
+    table.add_field("u_cr_exact", field(&C::u_cr));
+    table.add_field("fn_cr_exact", field(&C::fn_cr_exact));
+    table.add_field("bracket_lo", field(&C::bracket_lo));
+    table.add_field("bracket_hi", field(&C::bracket_hi));
+    if (both) {
+      table.add_field("fn_cr", field(&C::fn_cr_melnikov));
+      std::vector<double> d;
+      for (const auto& c : cases) d.push_back(c.fn_cr_exact - c.fn_cr_melnikov);
+      table.add_field("difference", d);
+    }
+    table.add_field("breaking", breaking_flags(table));
+
+    const auto case_json = [&](const C& c) {
+      nlohmann::json j{{"ship", ship.name()},
+                       {"method", method_},
+                       {"fn_cr_exact", c.fn_cr_exact},
+                       {"bracket", {c.bracket_lo, c.bracket_hi}},
+                       {"fate_lo", c.fate_lo},
+                       {"fate_hi", c.fate_hi},
+                       {"n_cr", c.n_cr},
+                       {"u_cr", c.u_cr},
+                       {"fn_existence", c.fn_existence},
+                       {"celerity", c.celerity},
+                       {"surge_force_amplitude", c.surge_force_amplitude},
+                       {"lambda_over_l", c.lambda_over_l},
+                       {"steepness", c.steepness},
+                       {method_ == "simulation" ? "simulations" : "manifolds", c.evaluations}};
+      if (both) {
+        j["fn_cr"] = c.fn_cr_melnikov;
+        j["difference"] = c.fn_cr_exact - c.fn_cr_melnikov;
+      }
+      return j;
+    };
+    const std::string field_name = "fn_cr_exact";
+    if (out) {
+      meta["settings"] = {
+          {"method", method_ == "simulation"
+                         ? "bisection on time-domain simulations from an overtaken state (CVODES "
+                           "Adams, rtol 1e-10), Fn tolerance 1e-6"
+                         : "heteroclinic connection of the crest saddle to its copy one "
+                           "wavelength on: bracket by the unstable manifold's fate (Fn "
+                           "tolerance 1e-9), then collocation BVP with projection conditions"}};
+      meta["results"] = {{"failures", failures},
+                         {"fn_cr_exact_min", min_of(table, field_name)},
+                         {"fn_cr_exact_max", max_of(table, field_name)}};
+      if (single) meta["results"]["case"] = case_json(cases.front());
+      meta["units"] = {{"celerity", "m/s"},   {"surge_force_amplitude", "N"}, {"n_cr_exact", "1/s"},
+                       {"u_cr_exact", "m/s"}, {"fn_cr_exact", "-"},           {"bracket_lo", "-"},
+                       {"bracket_hi", "-"},   {"fn_existence", "-"}};
+      write_grid_outputs(invocation, *out, table, meta, single, clock, setup_s, compute_s,
+                         both ? "plot_surf_riding_compare.py" : "plot_surf_riding.py");
+    }
+    if (output_.json) {
+      print_json(invocation.out, single ? case_json(cases.front())
+                                        : grid_result_json(ship, method_, table, failures));
+    } else if (single) {
+      const C& c = cases.front();
+      std::ostringstream os;
+      os << std::setprecision(10) << ship.name() << ", lambda/L = " << c.lambda_over_l
+         << ", H/lambda = " << c.steepness
+         << (method_ == "simulation" ? " (time-domain simulations, bisection)"
+                                     : " (exact: heteroclinic connection)")
+         << "\n"
+         << "  critical nominal Froude number  Fn_cr = " << c.fn_cr_exact << "  bracket ["
+         << c.bracket_lo << ", " << c.bracket_hi << "]\n"
+         << "    below: " << c.fate_lo << "; above: " << c.fate_hi << '\n'
+         << "  critical propeller rate          n_cr = " << c.n_cr << " 1/s\n"
+         << "  calm-water speed at n_cr         u_cr = " << c.u_cr << " m/s\n";
+      if (both)
+        os << "  Melnikov (SGISC Level 2)        Fn_cr = " << c.fn_cr_melnikov
+           << "  (exact - Melnikov = " << c.fn_cr_exact - c.fn_cr_melnikov << ")\n";
+      invocation.out << os.str();
+      if (out) invocation.out << "written to " << out->target().string() << '\n';
+    } else {
+      print_grid_summary(invocation.out, ship, table, field_name, failures, out);
+    }
+    if (failures == 0) return kExitOk;
+    print_error(invocation.err, "surf-riding threshold (" + method_ + ") failed in " +
+                                    std::to_string(failures) + " of " +
+                                    std::to_string(cases.size()) +
+                                    " wave cases (NaN in the results); first: " + first_failure);
     return kExitNumericalError;
   }
 
@@ -373,14 +566,15 @@ class SurfRidingCommand : public Command {
 
   void write_grid_outputs(const Invocation& invocation, analyses::OutputDirectory& out,
                           const analyses::GridTable& table, nlohmann::json& meta, bool single,
-                          const analyses::Stopwatch& clock, double setup_s, double compute_s) {
+                          const analyses::Stopwatch& clock, double setup_s, double compute_s,
+                          const char* script = "plot_surf_riding.py") {
     analyses::write_grid_csv(table, out.file(kGridCsv));
     meta["outputs"] = {kGridCsv, "metadata.json"};
     meta["timings_s"] = {{"setup", setup_s}, {"compute", compute_s}};
     analyses::write_json(out.file("metadata.json"), meta);
     if (!single) {  // a chart of one case says nothing
       analyses::PlotRunner plots(invocation.err);
-      if (plots.run("plot_surf_riding.py",
+      if (plots.run(script,
                     {"--csv", out.file(kGridCsv).string(), "--meta",
                      out.file("metadata.json").string(), "--png", out.file(kChartPng).string()}))
         meta["outputs"].push_back(kChartPng);

@@ -44,6 +44,7 @@ std::unique_ptr<Command> make_continue_command();
 std::unique_ptr<Command> make_ship_command();
 std::unique_ptr<Command> make_surf_riding_command();
 std::unique_ptr<Command> make_simulate_command();
+std::unique_ptr<Command> make_manifold_command();
 std::unique_ptr<Command> make_parametric_roll_command();
 
 }  // namespace capsize_cli

@@ -11,7 +11,9 @@ ManifoldGap manifold_gap(const VectorField& field, const Vec& p, const Connectio
   if (!search.fates) throw InputError("connection search", "fates", "no fate builder given");
   ManifoldGap out;
   out.parameters = p;
-  const Vec& guess0 = source_guess && source_guess->size() ? *source_guess : search.source_guess;
+  const Vec guess0 = search.source_guess_at                 ? search.source_guess_at(p)
+                     : source_guess && source_guess->size() ? *source_guess
+                                                            : search.source_guess;
   out.source = locate_saddle(field, guess0, p, search.newton);
   if (source_guess) *source_guess = out.source.x;
   if (search.shift.size()) {

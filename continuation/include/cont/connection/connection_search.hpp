@@ -37,6 +37,9 @@ struct ManifoldFates {
 struct ConnectionSearch {
   int parameter = 0;  // the connection parameter (index into p)
   Vec source_guess;   // near the source saddle at the first value
+  /// If set, the guess of the source saddle at each parameter vector (e.g. a closed form);
+  /// otherwise Newton starts from the saddle found at the previous value.
+  std::function<Vec(const Vec& p)> source_guess_at;
   /// target = source + shift (shifted or homoclinic connection); if empty, target_guess is
   /// Newton-corrected to a separate target saddle.
   Vec shift;

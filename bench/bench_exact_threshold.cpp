@@ -1,0 +1,60 @@
+// The exact surf-riding threshold (heteroclinic connection of the surge model, issue 4 sec. 5)
+// for the built-in a2-purse-seiner:
+//   - one SGISC grid line (lambda/L = 1.5, H/lambda = 0.03:0.15:0.0012, 101 cases) by BVP
+//     continuation in the steepness (target: under 2 ms per case);
+//   - one case from scratch (bracket by manifolds to 1e-9 in Fn, then the BVP);
+//   - the same case by --method simulation (bisection on time-domain runs to 1e-6 in Fn): the
+//     time ratio simulation / exact per case that the README reports.
+#include <benchmark/benchmark.h>
+
+#include "analyses/io/value_range.hpp"
+#include "analyses/surf_riding/exact_threshold.hpp"
+#include "analyses/surf_riding/simulated_threshold.hpp"
+#include "ship/definition/ship_file.hpp"
+
+namespace {
+
+const ship::Ship& seiner() {
+  static const ship::Ship s = ship::load_ship("a2-purse-seiner");
+  return s;
+}
+
+void BM_ExactThresholdGridLineByContinuation(benchmark::State& state) {
+  const auto steepness = analyses::parse_value_range("0.03:0.15:0.0012", "--steepness");
+  std::size_t failures = 0;
+  for (auto _ : state) {
+    std::size_t f = 0;
+    const auto line = analyses::exact_surf_riding_line(seiner(), 1.5, steepness.values, &f);
+    benchmark::DoNotOptimize(line.data());
+    failures += f;
+  }
+  const double cases = static_cast<double>(steepness.size());
+  state.counters["cases"] = cases;
+  state.counters["failures"] = static_cast<double>(failures);
+  state.counters["ms_per_case"] =
+      benchmark::Counter(1e3 / cases / static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ExactThresholdGridLineByContinuation)->Unit(benchmark::kMillisecond);
+
+void BM_ExactThresholdSingleCase(benchmark::State& state) {
+  const auto wave = ship::RegularWave::from_ratios(seiner().length(), 1.5, 0.1087);
+  for (auto _ : state) {
+    const auto t = analyses::exact_surf_riding_threshold(seiner(), wave);
+    benchmark::DoNotOptimize(t.fn_cr);
+  }
+}
+BENCHMARK(BM_ExactThresholdSingleCase)->Unit(benchmark::kMillisecond);
+
+void BM_SimulatedThresholdSingleCase(benchmark::State& state) {
+  const auto wave = ship::RegularWave::from_ratios(seiner().length(), 1.5, 0.1087);
+  for (auto _ : state) {
+    const auto t = analyses::simulated_surf_riding_threshold(seiner(), wave);
+    benchmark::DoNotOptimize(t.fn_cr);
+  }
+}
+BENCHMARK(BM_SimulatedThresholdSingleCase)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,162 @@
+// capsize surf-riding --method exact|both|simulation and capsize manifold, as users run them:
+// the JSON keys against the library, grids with both thresholds and their difference, the
+// manifold CSV against the pendulum's energy balance, output directories with their PNG.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analyses/surf_riding/exact_threshold.hpp"
+#include "analyses/surf_riding/melnikov.hpp"
+#include "cli_runner.hpp"
+#include "ship/definition/ship_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json run_json(const std::vector<std::string>& args) {
+  const auto r = cli_test::run(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  return json::parse(r.out);
+}
+
+bool have_matplotlib() {
+  static const bool yes =
+      std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+  return yes;
+}
+
+TEST(CliSurfRidingExact, SingleCaseJsonKeysAreTheLibrarysValues) {
+  const json j = run_json({"surf-riding", "a2-purse-seiner", "--lambda-over-l", "1.5",
+                           "--steepness", "0.08", "--method", "exact", "--json"});
+  const ship::Ship seiner = ship::load_ship("a2-purse-seiner");
+  const auto t = analyses::exact_surf_riding_threshold(
+      seiner, ship::RegularWave::from_ratios(seiner.length(), 1.5, 0.08));
+  EXPECT_EQ(j["method"], "exact");
+  EXPECT_DOUBLE_EQ(j["fn_cr_exact"].get<double>(), t.fn_cr);
+  ASSERT_EQ(j["bracket"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["bracket"][0].get<double>(), t.bracket_lo);
+  EXPECT_DOUBLE_EQ(j["bracket"][1].get<double>(), t.bracket_hi);
+  EXPECT_LE(t.bracket_hi - t.bracket_lo, 1e-9);
+  EXPECT_NEAR(t.fn_cr, 0.5 * (t.bracket_lo + t.bracket_hi), 1e-8);
+
+  const json both = run_json({"surf-riding", "a2-purse-seiner", "--lambda-over-l", "1.5",
+                              "--steepness", "0.08", "--method", "both", "--json"});
+  const auto m = analyses::melnikov_surf_riding_threshold(
+      seiner, ship::RegularWave::from_ratios(seiner.length(), 1.5, 0.08));
+  EXPECT_DOUBLE_EQ(both["fn_cr_exact"].get<double>(), t.fn_cr);
+  EXPECT_DOUBLE_EQ(both["fn_cr"].get<double>(), m.fn_cr);
+  EXPECT_DOUBLE_EQ(both["difference"].get<double>(), t.fn_cr - m.fn_cr);
+}
+
+TEST(CliSurfRidingExact, SimulationGivesTheSameKeysWithinItsTolerance) {
+  const json sim = run_json({"surf-riding", "a2-purse-seiner", "--lambda-over-l", "1.5",
+                             "--steepness", "0.08", "--method", "simulation", "--json"});
+  const json exact = run_json({"surf-riding", "a2-purse-seiner", "--lambda-over-l", "1.5",
+                               "--steepness", "0.08", "--method", "exact", "--json"});
+  EXPECT_EQ(sim["method"], "simulation");
+  const double lo = sim["bracket"][0], hi = sim["bracket"][1];
+  EXPECT_LE(hi - lo, 1e-6);
+  EXPECT_GE(exact["fn_cr_exact"].get<double>(), lo - 1e-9);
+  EXPECT_LE(exact["fn_cr_exact"].get<double>(), hi + 1e-9);
+}
+
+TEST(CliSurfRidingExact, GridWritesBothThresholdsTheirDifferenceAndAChart) {
+  cli_test::TempDir dir("exact-grid");
+  const fs::path out = dir / "grid";
+  const auto r = cli_test::run({"surf-riding", "a2-purse-seiner", "--lambda-over-l", "1.2:1.6:0.4",
+                                "--steepness", "0.05", "--method", "both", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = cli_test::read_file(out / "surf_riding_threshold.csv");
+  std::istringstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  for (const char* key : {"fn_cr_exact", "fn_cr", "difference", "bracket_lo", "bracket_hi"})
+    EXPECT_NE(header.find(key), std::string::npos) << key;
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 2);
+  if (have_matplotlib()) {
+    EXPECT_TRUE(fs::exists(out / "surf_riding_threshold.png"));
+  }
+}
+
+TEST(CliSurfRidingExact, UnknownMethodIsAnInputError) {
+  const auto r = cli_test::run({"surf-riding", "a2-purse-seiner", "--lambda-over-l", "1.5",
+                                "--steepness", "0.08", "--method", "heteroclinic"});
+  EXPECT_EQ(r.exit_code, 2);
+  ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("--method"), std::string::npos);
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CliManifold, PendulumUnstableManifoldCsvAndDirectory) {
+  // x'' + a x' + sin x = g at a = 0.3, g = 0.2: the branches of the saddle x = pi - asin g end
+  // in the neighbourhood of the stable equilibrium (each well's lift).
+  const double pi = 3.14159265358979323846;
+  const std::string x0 = std::to_string(pi - 0.2) + ",0";
+  const auto r = cli_test::run({"manifold", "pendulum", "--set", "a=0.3", "--set", "g=0.2", "--x0",
+                                x0, "--target", std::to_string(std::asin(0.2)) + ",0", "--radius",
+                                "1e-3", "--spacing", "0.01"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "branch,arclength,t,x,v");
+  // Along the branch the energy E = v^2/2 - cos x - g x falls at the rate a v^2 (dE/dt =
+  // -a v^2): check it is non-increasing along the CSV rows of each branch.
+  double last_e = 0.0, last_branch = 0.0;
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    // Columns branch, arclength, t (-inf at the saddle itself), x, v.
+    std::vector<double> f;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(std::stod(cell));
+    ASSERT_EQ(f.size(), 5u) << line;
+    const double b = f[0], x = f[3], v = f[4];
+    const double e = 0.5 * v * v - std::cos(x) - 0.2 * x;
+    if (b == last_branch && rows > 0) {
+      EXPECT_LE(e, last_e + 1e-9);
+    }
+    last_e = e;
+    last_branch = b;
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+
+  cli_test::TempDir dir("manifold");
+  const fs::path out = dir / "w";
+  const auto d =
+      cli_test::run({"manifold", "pendulum", "--set", "a=0.3", "--set", "g=0.2", "--x0", x0,
+                     "--target", std::to_string(std::asin(0.2)) + ",0", "--out", out.string()});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const json meta = json::parse(cli_test::read_file(out / "metadata.json"));
+  ASSERT_EQ(meta["results"]["branches"].size(), 2u);
+  for (const auto& b : meta["results"]["branches"])
+    EXPECT_EQ(b["fate"], "converged to equilibrium");
+  EXPECT_TRUE(fs::exists(out / "manifold.csv"));
+  if (have_matplotlib()) {
+    EXPECT_TRUE(fs::exists(out / "manifold.png"));
+  }
+}
+
+TEST(CliManifold, BadFlagsAreInputErrors) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"manifold", "pendulum", "--kind", "sideways"},
+                                             {"manifold", "pendulum", "--x0", "1,2,3"},
+                                             {"manifold", "pendulum", "--boundary", "y<3"},
+                                             {"manifold", "pendulum", "--max-time", "-1"}}) {
+    const auto r = cli_test::run(args);
+    EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
+    EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
+  }
+}
+
+}  // namespace
