@@ -3,23 +3,68 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "analyses/surf_riding/existence.hpp"
 #include "analyses/surf_riding/surge_balance.hpp"
 #include "analyses/surf_riding/wave_checks.hpp"
+#include "cont/connection/connection_problem.hpp"
 #include "cont/connection/connection_solver.hpp"
 #include "cont/core/errors.hpp"
+#include "cont/newton/newton.hpp"
 #include "ship/definition/ship.hpp"
 #include "ship/forces/froude_krylov_surge.hpp"
 #include "ship/models/surge_1dof.hpp"
+#include "ship/propulsion/calm_water_speed.hpp"
 
 namespace analyses {
 
 namespace {
 
 constexpr const char* kAlgorithm = "exact surf-riding threshold";
+
+// ship::Surge1Dof on one grid line (lambda fixed): the same equations with the Froude-Krylov
+// amplitude precomputed, f = f1 H (f is linear in the wave height), instead of the hull
+// integral at every evaluation. Same state, parameters and periodic coordinate.
+class SurgeOnGridLine final : public cont::AutoDiffVectorField<SurgeOnGridLine> {
+ public:
+  SurgeOnGridLine(const ship::Surge1Dof& model, const cont::Vec& p)
+      : model_(model), lambda_over_l_(p[ship::Surge1Dof::kLambdaOverL]) {
+    const double lambda = lambda_over_l_ * model.length();
+    celerity_ = model.celerity(p);
+    force_per_height_ =
+        model.surge_force_amplitude_at(p) / (p[ship::Surge1Dof::kSteepness] * lambda);
+    sqrt_gl_ = std::sqrt(ship::kGravity * model.length());
+    lambda_ = lambda;
+  }
+  std::string name() const override { return model_.name() + " (grid line)"; }
+  int dim() const override { return 2; }
+  const cont::Parameters& parameters() const override { return model_.parameters(); }
+  std::vector<std::string> state_names() const override { return model_.state_names(); }
+  std::vector<cont::PeriodicCoordinate> periodic_coordinates() const override {
+    return model_.periodic_coordinates();
+  }
+  template <class S>
+  void evaluate(double, const Eigen::Matrix<S, -1, 1>& x, const Eigen::Matrix<S, -1, 1>& p,
+                Eigen::Matrix<S, -1, 1>& f) const {
+    using std::sin;
+    using M = ship::Surge1Dof;
+    const S amplitude = force_per_height_ * p[M::kSteepness] * lambda_;
+    const S n = ship::propeller_rate_for_speed(model_.thrust(), model_.resistance(),
+                                               S(p[M::kFn] * sqrt_gl_));
+    const S& u = x[M::kSpeed];
+    f[M::kPosition] = (u - celerity_) / lambda_;
+    f[M::kSpeed] = (model_.thrust()(u, n) - model_.resistance()(u) -
+                    amplitude * sin(2.0 * ship::kPi * x[M::kPosition])) /
+                   model_.virtual_mass();
+  }
+
+ private:
+  const ship::Surge1Dof& model_;
+  double lambda_over_l_, celerity_ = 0.0, force_per_height_ = 0.0, sqrt_gl_ = 0.0, lambda_ = 0.0;
+};
 
 }  // namespace
 
@@ -179,30 +224,38 @@ std::vector<ExactThreshold> exact_surf_riding_line(const ship::Ship& ship, doubl
   const M model(ship);
   const SurgeForceBalance balance = surge_force_balance(ship);
   const double sqrt_gl = std::sqrt(ship::kGravity * ship.length());
-  cont::ConnectionCurveSettings curve;
-  const bool rising = steepness.back() > steepness.front();
-  curve.arclength.direction = rising ? +1 : -1;
-  curve.arclength.initial_step = 0.05;
-  curve.arclength.max_step = 0.5;
-  curve.arclength.max_points = 20 * static_cast<int>(steepness.size()) + 50;
-  curve.arclength.parameter_min = std::min(steepness.front(), steepness.back());
-  curve.arclength.parameter_max = std::max(steepness.front(), steepness.back());
-  curve.adapt_mesh_every = 10;
-  for (std::size_t j = 1; j < steepness.size(); ++j) {
-    const double s = steepness[j];
-    curve.events.push_back(
-        {std::to_string(j),
-         [s](const cont::ConnectingOrbit& o) { return o.parameters[M::kSteepness] - s; }, false});
+  // Natural-parameter continuation along the line: at each steepness Newton on the connection
+  // problem (Fn free) from the secant extrapolation of the two previous orbits (the first
+  // step from the first orbit alone); every 10 cases the mesh is re-equidistributed.
+  const SurgeOnGridLine line_model(model, out.front().orbit.parameters);
+  std::vector<std::optional<cont::ConnectingOrbit>> at(steepness.size());
+  at[0] = out.front().orbit;
+  cont::NewtonSettings newton;
+  newton.max_iterations = 12;
+  std::optional<cont::ConnectingOrbit> previous;
+  for (std::size_t j = 1; j < steepness.size() && at[j - 1]; ++j) {
+    const cont::ConnectingOrbit& last = *at[j - 1];
+    cont::ConnectingOrbit guess = last;
+    if (previous && previous->mesh.mesh() == last.mesh.mesh()) {
+      const double w = (steepness[j] - steepness[j - 1]) /
+                       (steepness[j - 1] - previous->parameters[M::kSteepness]);
+      guess.values = last.values + w * (last.values - previous->values);
+      guess.source = last.source + w * (last.source - previous->source);
+      guess.parameters = last.parameters + w * (last.parameters - previous->parameters);
+    }
+    guess.parameters[M::kSteepness] = steepness[j];
+    guess.target = guess.source + guess.shift;
+    try {
+      if (j % 10 == 0) guess = guess.remeshed(cont::equidistributed_mesh(guess));
+      cont::ConnectionProblem problem(line_model, guess, {M::kFn});
+      const cont::NewtonResult r = cont::newton_solve(problem, problem.pack(guess), newton);
+      if (!r.converged) break;
+      previous = last;
+      at[j] = problem.unpack(r.u);
+    } catch (const std::exception&) {
+      break;  // the rest of the line is NaN
+    }
   }
-  const cont::ConnectionCurve c =
-      cont::continue_connection(model, out.front().orbit, M::kSteepness, M::kFn, curve);
-  std::vector<const cont::ConnectingOrbit*> at(steepness.size(), nullptr);
-  for (std::size_t e = 0; e < c.events.size(); ++e)
-    at[static_cast<std::size_t>(std::stoul(c.event_names[e]))] = &c.orbits[c.events[e]];
-  // The last grid value is the continuation's bound: its end point.
-  if (!c.failed && !c.orbits.empty() &&
-      std::abs(c.orbits.back().parameters[M::kSteepness] - steepness.back()) <= 1e-12)
-    at.back() = &c.orbits.back();
   for (std::size_t j = 1; j < steepness.size(); ++j) {
     ExactThreshold t;
     const auto wave = wave_at(steepness[j]);
@@ -217,7 +270,7 @@ std::vector<ExactThreshold> exact_surf_riding_line(const ship::Ship& ship, doubl
     q[M::kSteepness] = steepness[j];
     t.fn_existence = surf_riding_existence_froude_number(model, q);
     t.bracket_lo = t.bracket_hi = nan;
-    if (at[j]) {
+    if (at[j]) {  // converged
       t.fn_cr = at[j]->parameters[M::kFn];
       t.n_cr = model.propeller_rate(at[j]->parameters);
       t.u_cr = t.fn_cr * sqrt_gl;

@@ -44,19 +44,6 @@ class LinearFlow {
   Eigen::PartialPivLU<CMat> lu_;
 };
 
-// The mesh of `orbit` re-equidistributed by AUTO's ADAPT monitor (orbit_continuation.hpp). The
-// monitor's periodic wrap-around couples the first and last intervals; both lie next to
-// equilibria, where every derivative is small, so the wrap-around is harmless.
-CollocationMesh equidistributed_mesh(const ConnectingOrbit& orbit) {
-  PeriodicOrbit periodic;
-  periodic.mesh = orbit.mesh;
-  periodic.values = orbit.values;
-  periodic.period = orbit.T;
-  periodic.parameters = orbit.parameters;
-  periodic.shift = orbit.end() - orbit.start();
-  return adapt_mesh(periodic).mesh;
-}
-
 // An orbit on `intervals` x `degree` sampled from a function of the time t in [t0, t0 + T],
 // with the mesh equidistributed twice on the sampled function (not on interpolants).
 template <class Sample>
@@ -88,6 +75,19 @@ ConnectingOrbit newton_on(const VectorField& field, const ConnectingOrbit& guess
 }
 
 }  // namespace
+
+// The mesh of `orbit` re-equidistributed by AUTO's ADAPT monitor (orbit_continuation.hpp). The
+// monitor's periodic wrap-around couples the first and last intervals; both lie next to
+// equilibria, where every derivative is small, so the wrap-around is harmless.
+CollocationMesh equidistributed_mesh(const ConnectingOrbit& orbit) {
+  PeriodicOrbit periodic;
+  periodic.mesh = orbit.mesh;
+  periodic.values = orbit.values;
+  periodic.period = orbit.T;
+  periodic.parameters = orbit.parameters;
+  periodic.shift = orbit.end() - orbit.start();
+  return adapt_mesh(periodic).mesh;
+}
 
 ConnectionEnds connection_ends(const VectorField& field, const ConnectingOrbit& orbit,
                                const Vec& scale) {

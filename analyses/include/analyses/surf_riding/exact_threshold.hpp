@@ -65,10 +65,10 @@ ExactThreshold exact_surf_riding_threshold(const ship::Ship& ship, const ship::R
                                            const ExactThresholdSettings& settings = {});
 
 /// The exact thresholds along one grid line of constant lambda/L: the first steepness as above
-/// (bracket and BVP), the others by continuing the connecting orbit in the steepness with Fn
-/// free (cont::continue_connection), each grid value located on the curve. Only the first case
-/// carries a bracket; the others have bracket_lo = bracket_hi = NaN, manifolds = 0. Cases past
-/// a failure of the continuation are NaN (counted in *failures).
+/// (bracket and BVP), the others by natural-parameter continuation of the connecting orbit in
+/// the steepness (Newton on the BVP with Fn free, from the secant extrapolation of the previous
+/// two orbits). Only the first case carries a bracket; the others have bracket_lo = bracket_hi =
+/// NaN, manifolds = 0. Cases from a failed Newton on are NaN (counted in *failures).
 std::vector<ExactThreshold> exact_surf_riding_line(const ship::Ship& ship, double lambda_over_l,
                                                    std::span<const double> steepness,
                                                    std::size_t* failures = nullptr,

@@ -46,6 +46,10 @@ ConnectionEnds connection_ends(const VectorField& field, const ConnectingOrbit& 
 ConnectingOrbit connection_guess(const VectorField& field, const ManifoldGap& gap,
                                  const ConnectionSettings& settings);
 
+/// The mesh of `orbit` (same NTST and NCOL) re-equidistributed by AUTO's ADAPT monitor
+/// (orbit_continuation.hpp adapt_mesh); remesh with orbit.remeshed(mesh).
+CollocationMesh equidistributed_mesh(const ConnectingOrbit& orbit);
+
 /// Newton on the connection problem with one free parameter, then `adapt_passes` rounds of mesh
 /// equidistribution (AUTO's ADAPT monitor, orbit_continuation.hpp adapt_mesh) and re-solution.
 /// Throws NumericalError("connecting orbit", Newton history) if Newton does not converge.
