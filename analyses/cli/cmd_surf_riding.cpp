@@ -6,7 +6,9 @@
 //              initial state (SGISC Level 2, analyses/surf_riding/melnikov.hpp)
 //   exact      the exact threshold: the heteroclinic connection of the crest saddle to its copy
 //              one wavelength on, bracketed by the manifold's fate and solved as a BVP
-//              (analyses/surf_riding/exact_threshold.hpp): keys fn_cr_exact and bracket
+//              (analyses/surf_riding/exact_threshold.hpp): keys fn_cr_exact and bracket; on a
+//              grid each lambda/L line is bracketed at its first steepness and continued in the
+//              steepness (bracket_lo/hi NaN on the continued cases)
 //   both       exact and Melnikov side by side, with their difference
 //   simulation the brute-force reference: bisection on the outcome of time-domain simulations
 //              from an overtaken state (analyses/surf_riding/simulated_threshold.hpp), same keys
@@ -239,18 +241,26 @@ class SurfRidingCommand : public Command {
       c.fate_hi = t.outcome_hi;
       c.evaluations = t.simulations;
     } else {
-      const auto t = analyses::exact_surf_riding_threshold(ship, wave);
-      c.surge_force_amplitude = t.surge_force_amplitude;
-      c.fn_existence = t.fn_existence;
-      c.fn_cr_exact = t.fn_cr;
-      c.bracket_lo = t.bracket_lo;
-      c.bracket_hi = t.bracket_hi;
-      c.n_cr = t.n_cr;
-      c.u_cr = t.u_cr;
-      c.fate_lo = t.fate_lo;
-      c.fate_hi = t.fate_hi;
-      c.evaluations = t.manifolds;
+      c = from_exact(analyses::exact_surf_riding_threshold(ship, wave));
     }
+    return c;
+  }
+
+  static ThresholdCase from_exact(const analyses::ExactThreshold& t) {
+    ThresholdCase c;
+    c.lambda_over_l = t.lambda_over_l;
+    c.steepness = t.steepness;
+    c.celerity = t.celerity;
+    c.surge_force_amplitude = t.surge_force_amplitude;
+    c.fn_existence = t.fn_existence;
+    c.fn_cr_exact = t.fn_cr;
+    c.bracket_lo = t.bracket_lo;
+    c.bracket_hi = t.bracket_hi;
+    c.n_cr = t.n_cr;
+    c.u_cr = t.u_cr;
+    c.fate_lo = t.fate_lo;
+    c.fate_hi = t.fate_hi;
+    c.evaluations = t.manifolds;
     return c;
   }
 
@@ -266,8 +276,25 @@ class SurfRidingCommand : public Command {
     {
       Progress progress(invocation.err, invocation.progress, "surf-riding " + method_,
                         lambdas.size() * steepness.size());
-      for (double r : lambdas.values)
-        for (double s : steepness.values) {
+      for (double r : lambdas.values) {
+        // A grid line of the exact method: the first steepness bracketed and solved, the
+        // others by continuation of the connecting orbit in the steepness (exact_threshold.hpp);
+        // a case the continuation misses is solved on its own below.
+        std::vector<analyses::ExactThreshold> line;
+        if (method_ != "simulation" && steepness.size() > 1) {
+          try {
+            line = analyses::exact_surf_riding_line(ship, r, steepness.values);
+          } catch (const cont::NumericalError&) {
+            line.clear();
+          }
+        }
+        for (std::size_t js = 0; js < steepness.size(); ++js) {
+          const double s = steepness.values[js];
+          if (js < line.size() && std::isfinite(line[js].fn_cr)) {
+            cases.push_back(from_exact(line[js]));
+            progress.update(cases.size());
+            continue;
+          }
           try {
             cases.push_back(exact_case(ship, r, s));
           } catch (const cont::NumericalError& e) {
@@ -282,6 +309,7 @@ class SurfRidingCommand : public Command {
           }
           progress.update(cases.size());
         }
+      }
     }
     if (both) {
       const auto grid = analyses::melnikov_surf_riding_grid(ship, lambdas.values, steepness.values);
