@@ -143,7 +143,12 @@ TEST(ShipDynamics, EstimatesAndProvenance) {
   const ship::Ship ic = ship::load_ship("ittc-container");
   EXPECT_DOUBLE_EQ(ic.autopilot().proportional_gain, 1.2);
   EXPECT_DOUBLE_EQ(ic.autopilot().derivative_gain, 6.84);
-  EXPECT_EQ(ic.find_coefficient("autopilot.derivative_gain")->provenance, ship::Provenance::Given);
+  EXPECT_EQ(ic.find_coefficient("autopilot.proportional_gain")->provenance,
+            ship::Provenance::Given);
+  // Table 2 does not give the scale of K_D: marked estimated.
+  EXPECT_EQ(ic.find_coefficient("autopilot.derivative_gain")->provenance,
+            ship::Provenance::Estimated);
+  EXPECT_DOUBLE_EQ(ship::load_ship("a2-purse-seiner").rudder().area, 3.49);
   EXPECT_NEAR(ic.inertia().roll_radius,
               43.3 * std::sqrt(kGravity * 0.15) / (2 * kPi) / std::sqrt(1.2), 1e-9);
   EXPECT_NEAR(ic.inertia().roll_radius, 7.63, 0.005);

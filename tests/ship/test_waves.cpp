@@ -77,6 +77,31 @@ TEST(RegularWave, AiryKinematicsSatisfyTheFieldEquations) {
   }
 }
 
+TEST(RegularWave, EncounterFrequencyAndFrequencyConstructor) {
+  for (const double h : {ship::kDeepWater, 8.0}) {
+    const ship::RegularWave wave = ship::RegularWave::from_frequency(0.6, 2.0, h);
+    EXPECT_NEAR(wave.frequency(), 0.6, 1e-14);
+    const double k = wave.wave_number(), c = wave.celerity();
+    EXPECT_NEAR(c, 0.6 / k, 1e-14);
+    // A ship at the celerity in a following sea rides the wave: omega_e = 0.
+    EXPECT_NEAR(wave.encounter_frequency(c, 0.0), 0.0, 1e-14);
+    // Head sea (chi = pi): omega + k U; beam sea: omega. The encounter period is the time
+    // between crests passing the ship: lambda / (c - U cos chi).
+    const double u = 7.0;
+    EXPECT_NEAR(wave.encounter_frequency(u, kPi), 0.6 + k * u, 1e-14);
+    EXPECT_NEAR(wave.encounter_frequency(u, 0.5 * kPi), 0.6, 1e-14);
+    for (double chi : {0.0, 0.4, 2.0})
+      EXPECT_NEAR(2 * kPi / std::abs(wave.encounter_frequency(u, chi)),
+                  wave.length / std::abs(c - u * std::cos(chi)), 1e-10);
+    // Overtaking (U cos chi > c): negative encounter frequency.
+    EXPECT_LT(wave.encounter_frequency(1.5 * c, 0.0), 0.0);
+  }
+  // Deep-water textbook value: lambda = g T^2 / (2 pi) = 156.13 m for T = 10 s.
+  const auto t10 = ship::RegularWave::from_frequency(2 * kPi / 10.0, 1.0);
+  EXPECT_NEAR(t10.length, kGravity * 100.0 / (2 * kPi), 1e-10);
+  EXPECT_TRUE(t10.deep());
+}
+
 TEST(WaveSpectrum, ClosedFormMomentsAndPeriods) {
   const double hs = 4.0;
   const auto pm = ship::WaveSpectrum::pierson_moskowitz(hs);

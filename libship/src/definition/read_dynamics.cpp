@@ -77,7 +77,7 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
   const bool gm_known = std::isfinite(gm) && gm > 0.0;
   if (p.roll_period) {
     d.roll_period = *p.roll_period;
-  } else if (gm_known) {
+  } else if (gm_known && 0.373 + 0.023 * B / T - 0.043 * L / 100.0 > 0.0) {
     // IMO 2008 IS Code, Part A, 2.3.4 (weather criterion): T = 2 C B / sqrt(GM),
     // C = 0.373 + 0.023 B/d - 0.043 L_wl/100 (L_wl taken as L_bp; recalled, not checked).
     const double c = 0.373 + 0.023 * B / T - 0.043 * L / 100.0;
