@@ -160,6 +160,22 @@ TEST(ShipDynamics, EstimatesAndProvenance) {
               m * kGravity * gm * std::pow(bk.dynamics().roll_period / (2 * kPi), 2) - m * 12.25,
               1e-6 * m);
   EXPECT_EQ(bk.find_coefficient("added_mass.roll")->provenance, ship::Provenance::Derived);
+  // son-nomoto-container gives k_xx and J_xx, hence the roll period; the IMO estimate of the
+  // same ship is an independent check of the formula (a regression of the period itself).
+  const ship::Ship sn = ship::load_ship("son-nomoto-container");
+  const double msn = sn.mass(), gsn = 0.30;
+  const double t_inertia =
+      2 * kPi *
+      std::sqrt((msn * std::pow(sn.inertia().roll_radius, 2) + sn.inertia().roll_added_inertia) /
+                (msn * kGravity * gsn));
+  EXPECT_NEAR(sn.dynamics().roll_period, t_inertia, 1e-12);
+  EXPECT_EQ(sn.find_coefficient("particulars.roll_period")->provenance, ship::Provenance::Derived);
+  const double c_imo = 0.373 + 0.023 * 25.4 / 8.5 - 0.043 * 1.75;
+  const double t_imo = 2 * c_imo * 25.4 / std::sqrt(gsn);
+  std::printf(
+      "[ figures ] son-nomoto-container T_phi from its inertia %.2f s, IMO estimate %.2f s\n",
+      t_inertia, t_imo);
+  EXPECT_NEAR(t_imo / t_inertia, 1.0, 0.1);
   // A roll-damping table: alpha = a omega / pi with omega = 2 pi / T_phi.
   std::string text(*ship::builtin_ship_text("box-barge"));
   text += "\n[roll_damping]\na = 0.05\nb_deg = 0.002\n";

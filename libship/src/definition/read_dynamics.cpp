@@ -46,6 +46,7 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
   Dynamics d;
   const double L = p.length_bp, B = p.breadth, T = p.draught(), m = p.displacement;
   const double half_rho = 0.5 * rho;
+  const bool gm_known = std::isfinite(gm) && gm > 0.0;
 
   // [loading]: radii of gyration about G ---------------------------------------------------
   const auto lo = root.table(
@@ -71,23 +72,6 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
     in.yaw_radius = 0.25 * L;
     rec.estimated("loading.yaw_radius_of_gyration", in.yaw_radius, "m",
                   "k_zz = 0.25 L_bp, " + rule);
-  }
-
-  // Natural roll period: given, or the IMO weather-criterion estimate -------------------------
-  const bool gm_known = std::isfinite(gm) && gm > 0.0;
-  if (p.roll_period) {
-    d.roll_period = *p.roll_period;
-  } else if (gm_known && 0.373 + 0.023 * B / T - 0.043 * L / 100.0 > 0.0) {
-    // IMO 2008 IS Code, Part A, 2.3.4 (weather criterion): T = 2 C B / sqrt(GM),
-    // C = 0.373 + 0.023 B/d - 0.043 L_wl/100 (L_wl taken as L_bp; recalled, not checked).
-    const double c = 0.373 + 0.023 * B / T - 0.043 * L / 100.0;
-    d.roll_period = 2.0 * c * B / std::sqrt(gm);
-    rec.estimated("particulars.roll_period", d.roll_period, "s",
-                  "IMO 2008 IS Code 2.3.4: T = 2 C B / sqrt(GM), C = 0.373 + 0.023 B/d - 0.043 "
-                  "L/100 = " +
-                      fmt(c, 4));
-  } else {
-    d.roll_period = std::numeric_limits<double>::quiet_NaN();
   }
 
   // [manoeuvring] (the given derivatives; the linear ones absent are estimated below) ---------
@@ -156,6 +140,28 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
   // Roll: I_xx + J_xx = m g GM (T_phi/2 pi)^2 (free roll at the natural period, T_phi given or
   // estimated) fixes whichever of k_xx, J_xx is not given; neither given: J_xx = 0.2 I_xx.
   const auto roll_added_given = nonneg("roll", "kg m^2");
+  // Natural roll period: given; or from the given inertia, T = 2 pi sqrt((I_xx + J_xx)/(m g GM));
+  // or the IMO weather-criterion estimate.
+  if (p.roll_period) {
+    d.roll_period = *p.roll_period;
+  } else if (gm_known && roll_radius_given && roll_added_given) {
+    const double inertia = m * *roll_radius_given * *roll_radius_given + *roll_added_given;
+    d.roll_period = 2.0 * kPi * std::sqrt(inertia / (m * kGravity * gm));
+    rec.derived("particulars.roll_period", d.roll_period, "s",
+                "T_phi = 2 pi sqrt((m k_xx^2 + J_xx) / (m g GM)), free roll of the given inertia");
+  } else if (gm_known && 0.373 + 0.023 * B / T - 0.043 * L / 100.0 > 0.0) {
+    // IMO 2008 IS Code, Part A, 2.3.4 (weather criterion): T = 2 C B / sqrt(GM),
+    // C = 0.373 + 0.023 B/d - 0.043 L_wl/100 (L_wl taken as L_bp; recalled, not checked).
+    const double c = 0.373 + 0.023 * B / T - 0.043 * L / 100.0;
+    d.roll_period = 2.0 * c * B / std::sqrt(gm);
+    rec.estimated("particulars.roll_period", d.roll_period, "s",
+                  "IMO 2008 IS Code 2.3.4: T = 2 C B / sqrt(GM), C = 0.373 + 0.023 B/d - 0.043 "
+                  "L/100 = " +
+                      fmt(c, 4));
+  } else {
+    d.roll_period = std::numeric_limits<double>::quiet_NaN();
+  }
+
   const bool virtual_known = gm_known && std::isfinite(d.roll_period);
   const double virtual_inertia =
       virtual_known ? m * kGravity * gm * std::pow(d.roll_period / (2.0 * kPi), 2) : 0.0;
