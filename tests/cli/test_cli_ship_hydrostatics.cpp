@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 
 #include "cli_runner.hpp"
@@ -33,31 +32,24 @@ TEST(CliShipHydrostatics, BoxBargeGmCalmAndOnTheWave) {
   EXPECT_NEAR(j["gz"]["trough"]["gm"].get<double>(), gm + var / (2 * T), 1e-6);
 }
 
-// Acceptance of issue 5: `ship check` and `ship hydrostatics` work for every built-in ship; the
+// Acceptance of issue 5: `ship hydrostatics` works for every built-in ship; the
 // calm-water GM of the GZ curve is the file's GM where one is given (KG is set from it at the
-// free-floating waterline), and every number that is not given says how it was obtained.
+// free-floating waterline).
 TEST(CliShipHydrostatics, EveryBuiltinShip) {
+  // One process per ship (each is slow under the sanitizers); `ship check` of every built-in is
+  // covered in-process by test_ship (BuiltinShips.CheckAndHydrostaticsForEveryShip).
   const auto list = ship::builtin_ship_names();
   ASSERT_GE(list.size(), 5u);
   for (const auto& name : list) {
-    const auto c = cli_test::run({"ship", "check", name, "--json"});
-    ASSERT_EQ(c.exit_code, 0) << name << ": " << c.err;
-    const json check = json::parse(c.out);
-    std::optional<double> gm_given;
-    for (const auto& co : check["coefficients"]) {
-      if (co["provenance"] != "given") {
-        EXPECT_FALSE(co["method"].get<std::string>().empty()) << co;
-      }
-      if (co["key"] == "particulars.gm") gm_given = co["value"].get<double>();
-    }
     const auto h = cli_test::run(
-        {"ship", "hydrostatics", name, "--heel-max-deg", "30", "--heel-step-deg", "15", "--json"});
+        {"ship", "hydrostatics", name, "--heel-max-deg", "15", "--heel-step-deg", "15", "--json"});
     ASSERT_EQ(h.exit_code, 0) << name << ": " << h.err;
     const json j = json::parse(h.out);
     const double gm = j["gz"]["calm"]["gm"].get<double>();
     EXPECT_GT(gm, 0.0) << name;
-    if (gm_given) {
-      EXPECT_NEAR(gm, *gm_given, 1e-4 * (1 + *gm_given)) << name;
+    const ship::Ship s = ship::load_ship(name);
+    if (const ship::Coefficient* given = s.find_coefficient("particulars.gm")) {
+      EXPECT_NEAR(gm, given->value, 1e-4 * (1 + given->value)) << name;
     }
   }
 }
