@@ -16,6 +16,7 @@
 #include "analyses/broaching/stability_chart.hpp"
 #include "analyses/broaching/surf_riding_points.hpp"
 #include "analyses/broaching/worst_case.hpp"
+#include "analyses/simulation/four_dof_run.hpp"
 #include "analyses/surf_riding/exact_threshold.hpp"
 #include "cont/equilibrium/equilibrium_continuation.hpp"
 #include "cont/periodic/from_time_series.hpp"
@@ -135,9 +136,58 @@ TEST(Broaching, QuarteringSeaThresholdOfSeed002) {
   EXPECT_EQ(a.fate_name, "capsize");
   EXPECT_NEAR(std::abs(a.end.x[FourDof::kRoll]), 0.5 * ship::kPi, 1e-6);
   EXPECT_GT(std::abs(a.end.x[FourDof::kHeading] - course), 30.0 * kDeg);
+  // The direction: the bow turns to port (further from the course, towards beam seas), the
+  // rudder is hard to starboard and the ship capsizes to starboard -- the sequence of seed
+  // 002's model experiment at this course (next test), not the mirror image its text gives for
+  // the figure-10 calculation (see the closing note of issue 6 and README, Broaching).
+  EXPECT_LT(a.end.x[FourDof::kHeading], course - 30.0 * kDeg);
+  EXPECT_GT(a.end.x[FourDof::kRudder], 0.0);
+  EXPECT_GT(a.end.x[FourDof::kRoll], 0.0);
   bool broached = false;
   for (const cont::FatePassage& passage : a.passages) broached |= passage.name == "broached";
   EXPECT_TRUE(broached);
+}
+
+// Seed 002's free-running model experiment (its figs. 7 and 8, section 2): A-2 at lambda/L 1.413,
+// H/lambda 1/9.3, nominal Fn 0.43, autopilot course -10 deg. The model "was captured by a wave
+// remaining on the downslope ... the yaw angle started to increase to port ... despite the
+// hard-starboard, the increase in yaw continued ... forced the model to roll towards starboard
+// ... the model capsized in this direction". The time-domain run (exact rudder clamp), started
+// on the upslope behind a crest, does the same, in this order.
+TEST(Broaching, ModelExperimentOfSeed002IsReproduced) {
+  const ship::Ship& a2 = seed002().ship;
+  ship::FourDofOptions o;
+  o.lambda_over_l = 1.413;
+  o.rudder_limit = ship::RudderLimit::Clamp;
+  const FourDof model(a2, o);
+  const double course = -10.0 * kDeg;
+  cont::Vec p = parameters(model, 0.43, course);
+  p[FourDof::kSteepness] = 1.0 / 9.3;
+  cont::Vec x0 = cont::Vec::Zero(8);
+  x0[FourDof::kPosition] = 0.1;
+  x0[FourDof::kSurge] = 0.43 * std::sqrt(ship::kGravity * model.length());
+  x0[FourDof::kHeading] = course;
+  const analyses::FourDofRun run = analyses::simulate_four_dof(model, p, x0, {});
+  ASSERT_EQ(run.outcome, analyses::FourDofOutcome::Capsize);
+  ASSERT_TRUE(run.broaching_time && run.capsize_time);
+  EXPECT_LT(*run.broaching_time, *run.capsize_time);
+  const cont::Vec& end = run.series.x.back();
+  std::cout << "[ Broaching ] seed-002 experiment (Fn 0.43, chi_c -10 deg, lambda/L 1.413, "
+               "H/lambda 1/9.3): broaching at t = "
+            << *run.broaching_time << " s, capsize at t = " << *run.capsize_time << " s, chi "
+            << end[FourDof::kHeading] / kDeg << " deg, rudder " << end[FourDof::kRudder] / kDeg
+            << " deg, phi " << end[FourDof::kRoll] / kDeg << " deg\n";
+  // Captured: from the broaching time on, the ship stays on one wave's downslope.
+  for (std::size_t i = 0; i < run.series.t.size(); ++i) {
+    if (run.series.t[i] < *run.broaching_time) continue;
+    const double xi = run.series.x[i][FourDof::kPosition];
+    const double local = xi - std::round(xi);
+    EXPECT_LT(local, 0.05) << "t = " << run.series.t[i];
+    EXPECT_GT(local, -0.5) << "t = " << run.series.t[i];
+  }
+  EXPECT_LT(end[FourDof::kHeading], course - 30.0 * kDeg);             // yaw to port
+  EXPECT_NEAR(end[FourDof::kRudder], model.max_rudder_angle(), 0.05);  // hard starboard
+  EXPECT_NEAR(end[FourDof::kRoll], 0.5 * ship::kPi, 1e-6);             // to starboard
 }
 
 // The chart is mirror symmetric in chi_c (the hull is), and its continued threshold at
