@@ -3,8 +3,8 @@
 //                  [--max-steps N] [--json] [--out DIR]
 // capsize simulate SHIP --model 4dof --fn F --heading-deg CHI --lambda-over-l R --steepness S
 //                  [--t-end T] [--dt DT] [--x0 V1,...] [--xi0 X] [--phi-max-deg A]
-//                  [--broaching-deg A] [--roll-damping A[,B]] [--rtol R] [--atol A]
-//                  [--max-steps N] [--json] [--out DIR]
+//                  [--broaching-deg A] [--roll-damping A[,B]] [--restoring calm|wave] [--rtol R]
+//                  [--atol A] [--max-steps N] [--json] [--out DIR]
 // Integrates a built-in model in time (analyses::simulate, SUNDIALS CVODES) and writes the time
 // series: CSV on stdout, or `--out DIR` (timeseries.csv + metadata.json, all or nothing), or the
 // one JSON object of `--json`. Without --x0 the run starts from the model's start equilibrium.
@@ -53,6 +53,9 @@ class SimulateCommand : public Command {
     app.add_option("--roll-damping", roll_damping_,
                    "4dof: roll extinction coefficients A[,B] (b in 1/rad), for ships without "
                    "[roll_damping]");
+    app.add_option("--restoring", restoring_,
+                   "4dof: GZ in calm water (calm, the default) or varying along the wave (wave; "
+                   "its table takes some seconds)");
     app.add_option("--broaching-deg", broaching_deg_,
                    "4dof: heading deviation of broaching [deg] (default 30)");
     app.add_option("--ship", ship_, "Ship (built-in name or file) for ship models");
@@ -82,7 +85,8 @@ class SimulateCommand : public Command {
                                       {"--xi0", &xi0_},
                                       {"--phi-max-deg", &phi_max_deg_},
                                       {"--broaching-deg", &broaching_deg_},
-                                      {"--roll-damping", &roll_damping_}})
+                                      {"--roll-damping", &roll_damping_},
+                                      {"--restoring", &restoring_}})
       if (!value->empty()) throw cont::InputError(flag, *value, "only with --model 4dof");
     if (t_end_.empty()) throw cont::InputError("--t-end", "", "is required");
     analyses::Stopwatch clock;
@@ -268,7 +272,7 @@ class SimulateCommand : public Command {
 
   std::string model_, ship_, size_, x0_, t0_, t_end_, dt_, method_, rtol_, atol_, max_steps_;
   std::string ship_model_, fn_, heading_deg_, lambda_over_l_, steepness_, xi0_, phi_max_deg_,
-      broaching_deg_, roll_damping_;
+      broaching_deg_, roll_damping_, restoring_;
   std::vector<std::string> sets_;
   OutputOptions output_;
 };
@@ -371,6 +375,14 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     options.roll_damping = ship::RollDamping::from_extinction(ab[0], ab.size() == 2 ? ab[1] : 0.0,
                                                               2.0 * ship::kPi / period);
   }
+  if (restoring_ == "wave") {
+    if (!(steepness > 0.0))
+      throw cont::InputError("--restoring", restoring_, "GZ on the wave needs --steepness > 0");
+    options.restoring = ship::Restoring::OnTheWave;
+    options.restoring_steepness = steepness;
+  } else if (!restoring_.empty() && restoring_ != "calm") {
+    throw cont::InputError("--restoring", restoring_, "expected calm or wave");
+  }
   options.rudder_limit = ship::RudderLimit::Clamp;
   const FourDof model = [&] {
     try {
@@ -422,6 +434,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
                               {"heading_deg", heading_deg},
                               {"lambda_over_l", lambda_over_l},
                               {"steepness", steepness},
+                              {"restoring", restoring_ == "wave" ? "wave" : "calm"},
                               {"x0", vector_json(x0)},
                               {"t_end", settings.t_end},
                               {"dt", settings.dt},

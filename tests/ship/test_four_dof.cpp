@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "cont/equilibrium/equilibrium_problem.hpp"
 #include "cont/newton/newton.hpp"
 #include "ship/definition/ship_file.hpp"
+#include "ship/hydrostatics/ship_hydrostatics.hpp"
 #include "ship/models/four_dof.hpp"
 #include "ship/models/surge_1dof.hpp"
 
@@ -61,6 +63,16 @@ class Models {
   const FourDof* decoupled() const {
     return get(decoupled_, [](ship::FourDofOptions& o) { o.lateral_coupling = false; });
   }
+  // GZ varying along the wave, its table at H/lambda = kOnWaveSteepness (30 deg headings).
+  static constexpr double kOnWaveSteepness = 0.05;
+  const FourDof* on_wave() const {
+    return get(on_wave_, [](ship::FourDofOptions& o) {
+      o.restoring = ship::Restoring::OnTheWave;
+      o.restoring_steepness = kOnWaveSteepness;
+      o.restoring_positions = 8;
+      o.restoring_headings = 12;
+    });
+  }
 
  private:
   template <class Edit>
@@ -76,7 +88,7 @@ class Models {
     return slot.get();
   }
   std::unique_ptr<ship::Surge1Dof> surge_;
-  mutable std::unique_ptr<FourDof> smooth_, clamp_, frozen_, decoupled_;
+  mutable std::unique_ptr<FourDof> smooth_, clamp_, frozen_, decoupled_, on_wave_;
 };
 
 const Models& models() {
@@ -178,7 +190,7 @@ TEST(FourDof, JacobianMatchesFiniteDifferences) {
   const Models& m = models();
   std::mt19937 rng(7);
   double worst = 0.0;
-  for (const FourDof* model : {m.smooth(), m.clamp(), m.frozen(), m.decoupled()})
+  for (const FourDof* model : {m.smooth(), m.clamp(), m.frozen(), m.decoupled(), m.on_wave()})
     for (int trial = 0; trial < 3; ++trial) {
       const cont::Vec x = random_state(*model, rng);
       const cont::Vec p = params(*model, 0.35 + 0.02 * trial, -0.2, kSteepness, 0.1);
@@ -207,7 +219,7 @@ TEST(FourDof, MirrorSymmetryMapsTheFieldOntoItself) {
   const Models& m = models();
   std::mt19937 rng(11);
   double worst = 0.0;
-  for (const FourDof* model : {m.smooth(), m.clamp(), m.frozen()})
+  for (const FourDof* model : {m.smooth(), m.clamp(), m.frozen(), m.on_wave()})
     for (int trial = 0; trial < 5; ++trial) {
       cont::Vec x = random_state(*model, rng);
       // The clamp is exercised: a command beyond the rudder limit on every second trial.
@@ -482,3 +494,74 @@ TEST(FourDof, CalmWaterSteadyTurningIsLinearTheory) {
 }
 
 }  // namespace
+
+// GZ varying along the wave (Restoring::OnTheWave): at grid nodes the model's GZ is the
+// quasi-static GZ on the wave of its reference height computed directly (WaveRightingLeverTable,
+// its own equilibria), between heading nodes the tensor spline's error is that of the grid;
+// at H = 0 it is the calm-water GZ; the heights between scale the change linearly. And the
+// physics: on a crest amidships the ship's righting lever is smaller than in calm water, in a
+// trough larger (seed 002 sec. 4, Kerwin 1955).
+TEST(FourDof, RestoringOnTheWave) {
+  const Models& m = models();
+  const auto start = std::chrono::steady_clock::now();
+  const FourDof& model = *m.on_wave();
+  std::cout << "[ FourDof  ] model with GZ on the wave (36 x 8 x 12 grid) built in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+            << " s\n";
+  const ship::ShipHydrostatics h(m.ship);
+  const double ref = Models::kOnWaveSteepness;
+  const ship::RegularWave wave = ship::RegularWave::from_ratios(m.ship.length(), kLambdaOverL, ref);
+  const ship::Attitude upright = h.upright().attitude;
+  double node_error = 0.0, between_error = 0.0, gz_scale = 0.0;
+  for (double chi_deg : {0.0, -60.0, 15.0, -45.0}) {
+    const double chi = chi_deg * kPi / 180.0;
+    const ship::WaveRightingLeverTable direct(h.integrator(), h.loading(), wave, chi, 36, 4,
+                                              upright, h.equilibrium_options());
+    const bool node = std::fmod(std::abs(chi_deg), 30.0) == 0.0;
+    for (int i : {3, 18, 20, 24, 30})
+      for (int j = 0; j < 4; ++j) {
+        const double phi = direct.heels()[static_cast<std::size_t>(i)];
+        const double xi = direct.positions()[static_cast<std::size_t>(j)];
+        const double err =
+            std::abs(model.righting_lever(phi, xi, chi, ref) - direct.values()(i, j));
+        gz_scale = std::max(gz_scale, std::abs(direct.values()(i, j)));
+        (node ? node_error : between_error) = std::max(node ? node_error : between_error, err);
+        // Calm water at H = 0, the change halved at H_ref / 2.
+        EXPECT_DOUBLE_EQ(model.righting_lever(phi, xi, chi, 0.0), model.righting_lever()(phi));
+        const double calm = model.righting_lever()(phi);
+        EXPECT_NEAR(model.righting_lever(phi, xi, chi, 0.5 * ref) - calm,
+                    0.5 * (model.righting_lever(phi, xi, chi, ref) - calm), 1e-12);
+      }
+  }
+  std::cout << "[ FourDof  ] GZ on the wave (H/lambda " << ref << "): at grid nodes |error| "
+            << node_error << " m, between heading nodes (30 deg grid) " << between_error
+            << " m, max |GZ| " << gz_scale << " m\n";
+  EXPECT_LT(node_error, 1e-4);  // the coarser waterline cuts of the model's table
+  EXPECT_LT(between_error, 0.02 * gz_scale);
+
+  // The largest righting lever over 0-60 deg heel (0.5 deg steps of the spline): lower with a
+  // crest amidships, higher with a trough (`capsize ship hydrostatics son-nomoto-container
+  // --lambda-over-l 1.5 --steepness 0.05` prints GZmax 0.286, 0.386, 0.443 m for crest, calm
+  // and trough from its own equilibria).
+  const auto gz_max = [&](double xi, double steepness) {
+    double g = 0.0;
+    for (int i = 0; i <= 120; ++i)
+      g = std::max(g, model.righting_lever(0.5 * i * kPi / 180.0, xi, 0.0, steepness));
+    return g;
+  };
+  const double crest = gz_max(0.5, ref), calm = gz_max(0.0, 0.0), trough = gz_max(0.0, ref);
+  std::cout << "[ FourDof  ] GZmax: crest amidships " << crest << " m, calm " << calm
+            << " m, trough " << trough << " m\n";
+  EXPECT_LT(crest, calm);
+  EXPECT_GT(trough, calm);
+  EXPECT_NEAR(crest, 0.286, 0.01);
+  EXPECT_NEAR(calm, 0.386, 0.01);
+  EXPECT_NEAR(trough, 0.443, 0.01);
+  // Following sea: the upright ship stays upright (Delta GZ odd in phi at chi = 0).
+  for (double xi : {0.1, 0.3, 0.7})
+    EXPECT_NEAR(model.righting_lever(0.0, xi, 0.0, ref), 0.0, 1e-12);
+
+  ship::FourDofOptions bad;
+  bad.restoring = ship::Restoring::OnTheWave;
+  EXPECT_THROW(FourDof(m.ship, bad), cont::InputError);  // no reference steepness
+}

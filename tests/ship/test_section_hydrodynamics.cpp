@@ -161,6 +161,38 @@ TEST(FrankCloseFit, LewisFormInfiniteFrequencyHeaveMatchesTheConformalMap) {
   }
 }
 
+TEST(FrankCloseFit, LewisFormZeroFrequencySwayMatchesTheConformalMap) {
+  // Sway as omega -> 0 (the free surface a rigid wall): LewisSection::sway_added_mass,
+  // (rho pi / 2) M^2 [(1 - a1)^2 + 3 a3^2] (Landweber & de Macagno 1957), against close-fit on
+  // the Lewis contour at omega = 0.003 rad/s (nu b = omega^2 b / g < 1e-5); the heave formula
+  // of the section is the C_v of the test above.
+  for (auto [b, d, sigma] : {std::array{6.0, 5.0, 0.95}, std::array{8.0, 4.0, 0.80},
+                             std::array{5.0, 6.0, 0.70}, std::array{3.0, 8.0, 0.60}}) {
+    const ship::LewisSection lewis = ship::lewis_section(b, d, sigma);
+    std::vector<double> a;
+    for (int n : {16, 32}) {
+      std::vector<double> y, depth;
+      lewis.contour(n + 1, y, depth);
+      ship::SectionContour c;
+      for (int k = 0; k <= n; ++k) c.emplace_back(k == 0 ? 0.0 : y[k], k == n ? 0.0 : -depth[k]);
+      a.push_back(ship::frank_close_fit(c, 0.003).added_mass(0, 0));
+    }
+    const double exact = lewis.sway_added_mass(1025.0);
+    const double extrapolated = 2.0 * a[1] - a[0];
+    std::printf(
+        "Lewis b %.0f d %.0f sigma %.2f: a22(0) %.1f kg/m, close-fit %.1f (N = 32 %.1f)\n", b, d,
+        sigma, exact, extrapolated, a[1]);
+    EXPECT_LT(relative(extrapolated, exact), 3e-3);
+    const double a1 = lewis.a1, a3 = lewis.a3;
+    const double cv = ((1 + a1) * (1 + a1) + 3 * a3 * a3) / ((1 + a1 + a3) * (1 + a1 + a3));
+    EXPECT_NEAR(lewis.heave_added_mass(1025.0), 1025.0 * kPi / 8 * (2 * b) * (2 * b) * cv,
+                1e-9 * lewis.heave_added_mass(1025.0));
+  }
+  // The semicircle: rho pi R^2 / 2 in both.
+  const ship::LewisSection circle = ship::lewis_section(2.0, 2.0, kPi / 4);
+  EXPECT_NEAR(circle.sway_added_mass(1025.0), 1025.0 * kPi * 2, 1e-9 * 1025.0 * kPi * 2);
+}
+
 TEST(FrankCloseFit, DampingFromPressuresEqualsDampingFromRadiatedEnergy) {
   // Two independent results of one solution: b_jj from the pressure integral and from the far-
   // field wave amplitude, rho g^2 A^2 / omega^3. They agree to the discretisation error, which

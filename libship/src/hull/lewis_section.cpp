@@ -96,4 +96,12 @@ double LewisSection::area() const {
   return 2.0 * half_breadth * draught * area_coefficient;
 }
 
+double LewisSection::heave_added_mass(double water_density) const {
+  return 0.5 * water_density * kPiL * scale * scale * ((1.0 + a1) * (1.0 + a1) + 3.0 * a3 * a3);
+}
+
+double LewisSection::sway_added_mass(double water_density) const {
+  return 0.5 * water_density * kPiL * scale * scale * ((1.0 - a1) * (1.0 - a1) + 3.0 * a3 * a3);
+}
+
 }  // namespace ship

@@ -40,6 +40,17 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
     throw cont::InputError("FourDofOptions", "righting_lever_heels", "must be even and >= 8");
   if (options.wave_force_headings < 8)
     throw cont::InputError("FourDofOptions", "wave_force_headings", "must be >= 8");
+  if (options.restoring == Restoring::OnTheWave) {
+    if (!(options.restoring_steepness > 0.0 && options.restoring_steepness < 1.0 / 7.0))
+      throw cont::InputError("FourDofOptions", "restoring_steepness",
+                             "GZ on the wave needs a reference steepness H/lambda in (0, 1/7)");
+    if (!(options.restoring_cut_tolerance > 0.0 && options.restoring_cut_tolerance < 1e-2))
+      throw cont::InputError("FourDofOptions", "restoring_cut_tolerance", "must be in (0, 1e-2)");
+    if (options.restoring_positions < 4)
+      throw cont::InputError("FourDofOptions", "restoring_positions", "must be >= 4");
+    if (options.restoring_headings < 4 || options.restoring_headings % 2 != 0)
+      throw cont::InputError("FourDofOptions", "restoring_headings", "must be even and >= 4");
+  }
 
   const Inertia& in = ship.inertia();
   ixx_ = mass_ * in.roll_radius * in.roll_radius;
@@ -125,6 +136,19 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
   gz_ = CalmWaterRightingLever(hydrostatics.integrator(), hydrostatics.loading(),
                                options.righting_lever_heels, upright,
                                hydrostatics.equilibrium_options());
+  if (options.restoring == Restoring::OnTheWave) {
+    // Curved waterline cuts to 1e-5 of the hull depth (instead of 1e-7): ten times fewer
+    // surface points per section, GZ changes below 1e-4 m (tests/ship/test_four_dof.cpp);
+    // calm-water cuts are straight and unaffected.
+    HullIntegratorOptions coarse;
+    coarse.cut_tolerance = options.restoring_cut_tolerance;
+    const ShipHydrostatics wave_hydrostatics(ship, coarse, hydrostatics.equilibrium_options());
+    gz_wave_ = WaveRightingLeverVariation(
+        wave_hydrostatics.integrator(), wave_hydrostatics.loading(),
+        RegularWave::from_ratios(length_, options.lambda_over_l, options.restoring_steepness), gz_,
+        options.restoring_positions, options.restoring_headings, upright,
+        hydrostatics.equilibrium_options());
+  }
 
   std::vector<cont::Parameter> list{
       {"fn", 0.3, "-", "nominal Froude number of the propeller rate (calm-water speed)"},

@@ -35,6 +35,18 @@ struct LewisSection {
   /// points equally spaced in theta: (y, depth below the waterline).
   void contour(int points, std::vector<double>& y, std::vector<double>& depth) const;
   double area() const;  // immersed area 2 b d sigma [m^2]
+  /// Two-dimensional added mass per unit length [kg/m] in the limits where the section and its
+  /// mirror image in the waterline move as one doubled Lewis contour in infinite fluid, which
+  /// the mapping coefficients give in closed form: heave at infinite frequency (the free surface
+  /// a node of the potential; Lewis 1929), sway at zero frequency (the free surface a rigid
+  /// wall; Landweber & de Macagno, J. Ship Res. 1, 1957), the sway added mass of manoeuvring
+  /// and low-encounter-frequency slender-body theory:
+  ///   heave(inf)  (rho pi / 2) M^2 [(1 + a1)^2 + 3 a3^2],
+  ///   sway(0)     (rho pi / 2) M^2 [(1 - a1)^2 + 3 a3^2],
+  /// both rho pi R^2 / 2 for the semicircle (checked against the close-fit method,
+  /// tests/ship/test_section_hydrodynamics.cpp).
+  double heave_added_mass(double water_density) const;
+  double sway_added_mass(double water_density) const;
 };
 
 /// Lewis coefficients for half-breadth b, draught d and area coefficient sigma = S/(2 b d).

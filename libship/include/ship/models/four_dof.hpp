@@ -59,8 +59,14 @@
 //     Y_w, K_w, N_w: the linear Froude-Krylov force and moments of the 3-D hull at its calm
 //   attitude, finite beam included (forces/froude_krylov_linear.hpp, FroudeKrylovHeadingTable,
 //   exact depth attenuation), evaluated at heel 0 (their heel dependence is neglected).
-// - Restoring: W GZ(phi) with the calm-water righting lever of the hull (CalmWaterRightingLever,
-//   a periodic C2 spline over the heel); GZ varying along the wave is not implemented yet.
+// - Restoring: W GZ with the calm-water righting lever of the hull (CalmWaterRightingLever, a
+//   periodic C2 spline over the heel; Restoring::CalmWater, seed 002's model), or, with
+//   Restoring::OnTheWave, GZ varying along the wave:
+//     GZ = GZ_calm(phi) + (H / H_ref) Delta GZ(phi, xi_G/lambda, chi),
+//   Delta GZ the quasi-static change on the wave of height H_ref = restoring_steepness lambda
+//   (free sinkage and trim; hydrostatics/wave_righting_lever_variation.hpp). Exact at H = 0 and
+//   H = H_ref, linear in the height between and beyond (the first-order dependence that the
+//   Mathieu model's M ~ zeta_w of seed 002 eq. 4.1 also assumes); use H_ref = the analysed H.
 // - Roll damping K_damp = -(I_xx + J_xx)(2 alpha p + beta p|p|) from the ship's [roll_damping]
 //   (or FourDofOptions::roll_damping), plus the speed-dependent K_p' p' term of the derivatives.
 //   A ship with neither is rejected (InputError).
@@ -102,6 +108,7 @@
 #include "ship/forces/froude_krylov_linear.hpp"
 #include "ship/forces/froude_krylov_surge.hpp"
 #include "ship/hydrostatics/righting_lever_table.hpp"
+#include "ship/hydrostatics/wave_righting_lever_variation.hpp"
 #include "ship/propulsion/calm_water_speed.hpp"
 #include "ship/waves/regular_wave.hpp"
 
@@ -109,6 +116,7 @@ namespace ship {
 
 enum class RudderMode { Autopilot, Frozen };
 enum class RudderLimit { Smooth, Clamp };
+enum class Restoring { CalmWater, OnTheWave };
 
 struct FourDofOptions {
   double lambda_over_l = 1.5;  // wavelength over L_bp, fixed for the model
@@ -121,6 +129,11 @@ struct FourDofOptions {
   std::optional<RollDamping> roll_damping;  // overrides the ship's [roll_damping]
   int righting_lever_heels = 144;           // grid of the calm-water GZ spline (2.5 deg)
   int wave_force_headings = 72;             // grid of the Froude-Krylov heading table
+  Restoring restoring = Restoring::CalmWater;
+  double restoring_steepness = 0.0;       // H_ref / lambda of Restoring::OnTheWave (required there)
+  int restoring_positions = 8;            // grid of Delta GZ over xi_G / lambda
+  int restoring_headings = 12;            // grid of Delta GZ over the heading (30 deg)
+  double restoring_cut_tolerance = 1e-5;  // curved waterline cuts, relative to the hull depth
 };
 
 class FourDof : public cont::AutoDiffVectorField<FourDof> {
@@ -177,6 +190,10 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
   double rudder_x() const { return x_r_; }                            // x_R from G [m]
   double weight() const { return mass_ * kGravity; }                  // W [N]
   const CalmWaterRightingLever& righting_lever() const { return gz_; }
+  /// GZ [m] the model uses at heel phi [rad], xi_G / lambda, heading chi [rad], steepness H/lambda.
+  double righting_lever(double phi, double xi_over_lambda, double chi, double steepness) const {
+    return restoring_lever(phi, xi_over_lambda, chi, steepness);
+  }
   const Resistance& resistance() const { return resistance_; }
   const ThrustPolynomial& thrust() const { return thrust_; }
   /// Rudder normal force per u^2 sin(delta): (rho/2) A_R f_alpha [kg/m].
@@ -206,6 +223,12 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
   S surge_wave_force(const S& heading, const S& xi_g, const S& amplitude) const;
   template <class S>
   S limited(const S& command) const;
+  template <class S>
+  S restoring_lever(const S& phi, const S& xi_over_lambda, const S& chi, const S& steepness) const {
+    if (options_.restoring == Restoring::CalmWater) return gz_(phi);
+    return gz_(phi) +
+           (steepness / options_.restoring_steepness) * gz_wave_(phi, xi_over_lambda, chi);
+  }
 
   FourDofOptions options_;
   bool frozen_;
@@ -225,6 +248,7 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
   std::vector<SurgeWaveSection> surge_sections_;
   FroudeKrylovHeadingTable wave_table_;
   CalmWaterRightingLever gz_;
+  WaveRightingLeverVariation gz_wave_;  // Restoring::OnTheWave only
   cont::Parameters parameters_;
 };
 
@@ -317,9 +341,10 @@ void FourDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
   f[kHeading] = r;
   f[kYawRate] = (n_h - x_r_ * normal_force * cd + n_w) / (izz_ + added_.yaw);
   f[kRoll] = pr;
-  f[kRollRate] = (k_h + z_r_ * normal_force * cd + k_w + added_.surge * z_h_ * u * r -
-                  mass_ * kGravity * gz_(phi) + damping) /
-                 (ixx_ + added_.roll);
+  f[kRollRate] =
+      (k_h + z_r_ * normal_force * cd + k_w + added_.surge * z_h_ * u * r -
+       mass_ * kGravity * restoring_lever(phi, x[kPosition], chi, S(p[kSteepness])) + damping) /
+      (ixx_ + added_.roll);
   if (!frozen_) {
     const S command = rudder_command(chi, r, S(p[kCourse]));
     f[kRudder] = (limited(command) - delta) / autopilot_.time_constant;
