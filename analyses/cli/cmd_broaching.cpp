@@ -20,6 +20,7 @@
 // evaluated condition).
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -59,6 +60,7 @@ class BroachingCommand : public Command {
     app.add_option("--overtaken-fn", overtaken_fn_,
                    "With --out: the overtaken periodic motion from this Fn, continued in Fn to "
                    "the threshold, with its Floquet multipliers (overtaken_motion.csv)");
+    model_flags_.add_to(app);
     app.add_flag("--worst-case", worst_case_,
                  "The course and wavelength (ranges A:B) with the lowest threshold (NLopt)");
     app.add_option("--max-evaluations", max_evaluations_,
@@ -95,6 +97,7 @@ class BroachingCommand : public Command {
     const ship::Ship ship = ship::load_ship(ship_);
     ship::FourDofOptions options;
     options.lambda_over_l = lambda_over_l;
+    model_flags_.apply(steepness, options);
     const ship::FourDof model(ship, options);
     const double course = heading_deg * kDeg;
     const analyses::BroachingThreshold t = analyses::broaching_threshold(model, course, steepness);
@@ -109,11 +112,9 @@ class BroachingCommand : public Command {
     }
     const double compute_s = clock.seconds();
 
-    const nlohmann::json inputs{{"ship", ship.name()},
-                                {"model", model.name()},
-                                {"lambda_over_l", lambda_over_l},
-                                {"steepness", steepness},
-                                {"heading_deg", heading_deg}};
+    const nlohmann::json inputs{{"ship", ship.name()},    {"forces", model_flags_.describe()},
+                                {"model", model.name()},  {"lambda_over_l", lambda_over_l},
+                                {"steepness", steepness}, {"heading_deg", heading_deg}};
     nlohmann::json results{
         {"fn_cr", t.fn_cr},
         {"bracket", {t.bracket_lo, t.bracket_hi}},
@@ -267,6 +268,9 @@ class BroachingCommand : public Command {
     const ship::Ship ship = ship::load_ship(ship_);
     ship::FourDofOptions options;
     options.lambda_over_l = lambda_over_l;
+    model_flags_.apply(
+        steepness.size() == 1 ? steepness.values.front() : std::numeric_limits<double>::quiet_NaN(),
+        options);
     const ship::FourDof model(ship, options);
     std::vector<double> courses;
     for (double h : headings.values) courses.push_back(h * kDeg);
@@ -281,6 +285,7 @@ class BroachingCommand : public Command {
            {"fn_cr", std::isfinite(t.fn_cr) ? nlohmann::json(t.fn_cr) : nlohmann::json()},
            {"bvp", t.bvp}});
     const nlohmann::json inputs{{"ship", ship.name()},
+                                {"forces", model_flags_.describe()},
                                 {"lambda_over_l", lambda_over_l},
                                 {"steepness", steepness_},
                                 {"heading_deg", heading_deg_}};
@@ -336,6 +341,7 @@ class BroachingCommand : public Command {
       throw cont::InputError("--steepness", steepness_,
                              "must be in (0, 1/7) (1/7: the breaking limit of a regular wave)");
     analyses::WorstCaseSettings settings;
+    model_flags_.apply(steepness, settings.model);
     settings.course_min = heading_lo * kDeg;
     settings.course_max = heading_hi * kDeg;
     settings.lambda_min = lambda_lo;
@@ -349,6 +355,7 @@ class BroachingCommand : public Command {
     const analyses::WorstCase w = analyses::worst_broaching_condition(ship, steepness, settings);
     const analyses::BroachingThreshold& t = w.threshold;
     const nlohmann::json inputs{{"ship", ship.name()},
+                                {"forces", model_flags_.describe()},
                                 {"lambda_over_l", {lambda_lo, lambda_hi}},
                                 {"steepness", steepness},
                                 {"heading_deg", {heading_lo, heading_hi}}};
@@ -396,6 +403,7 @@ class BroachingCommand : public Command {
   std::string ship_, lambda_over_l_, steepness_, heading_deg_, max_time_, max_evaluations_,
       overtaken_fn_;
   bool manifolds_ = false, worst_case_ = false;
+  FourDofModelFlags model_flags_;
   OutputOptions output_;
 };
 

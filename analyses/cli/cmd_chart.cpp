@@ -51,6 +51,7 @@ class ChartCommand : public Command {
     app.add_option("--fn", fn_text_, "Nominal Froude numbers A:B:D")->required();
     app.add_option("--method", method_, "continuation (default), simulation or both");
     app.add_option("--t-end", t_end_, "Simulation: length of each run [s] (default 600)");
+    model_flags_.add_to(app);
     app.add_option("--threads", threads_, "Worker threads (0: all cores; default 1)");
     output_.declare(app);
   }
@@ -89,6 +90,7 @@ class ChartCommand : public Command {
     const ship::Ship ship = ship::load_ship(ship_);
     ship::FourDofOptions options;
     options.lambda_over_l = lambda_over_l;
+    model_flags_.apply(steepness, options);
     std::vector<double> courses;
     for (double h : headings.values) courses.push_back(h * kDeg);
     std::optional<analyses::StabilityChart> chart;
@@ -169,6 +171,7 @@ class ChartCommand : public Command {
       curves.push_back(row);
     }
     const nlohmann::json inputs{{"ship", ship.name()},
+                                {"forces", model_flags_.describe()},
                                 {"model", model_name},
                                 {"lambda_over_l", lambda_over_l},
                                 {"steepness", steepness},
@@ -338,6 +341,7 @@ class ChartCommand : public Command {
     csv.close();
   }
 
+  FourDofModelFlags model_flags_;
   std::string ship_, lambda_over_l_, steepness_, heading_text_, fn_text_, threads_,
       method_ = "continuation", t_end_;
   OutputOptions output_;

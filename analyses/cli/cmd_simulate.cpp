@@ -53,9 +53,7 @@ class SimulateCommand : public Command {
     app.add_option("--roll-damping", roll_damping_,
                    "4dof: roll extinction coefficients A[,B] (b in 1/rad), for ships without "
                    "[roll_damping]");
-    app.add_option("--restoring", restoring_,
-                   "4dof: GZ in calm water (calm, the default) or varying along the wave (wave; "
-                   "its table takes some seconds)");
+    model_flags_.add_to(app);
     app.add_option("--broaching-deg", broaching_deg_,
                    "4dof: heading deviation of broaching [deg] (default 30)");
     app.add_option("--ship", ship_, "Ship (built-in name or file) for ship models");
@@ -86,8 +84,9 @@ class SimulateCommand : public Command {
                                       {"--phi-max-deg", &phi_max_deg_},
                                       {"--broaching-deg", &broaching_deg_},
                                       {"--roll-damping", &roll_damping_},
-                                      {"--restoring", &restoring_}})
+                                      {"--restoring", &model_flags_.restoring}})
       if (!value->empty()) throw cont::InputError(flag, *value, "only with --model 4dof");
+    if (model_flags_.wave_lift) throw cont::InputError("--wave-lift", "", "only with --model 4dof");
     if (t_end_.empty()) throw cont::InputError("--t-end", "", "is required");
     analyses::Stopwatch clock;
     const analyses::ModelInstance instance = analyses::instantiate_model(model_, ship_, size_);
@@ -272,7 +271,8 @@ class SimulateCommand : public Command {
 
   std::string model_, ship_, size_, x0_, t0_, t_end_, dt_, method_, rtol_, atol_, max_steps_;
   std::string ship_model_, fn_, heading_deg_, lambda_over_l_, steepness_, xi0_, phi_max_deg_,
-      broaching_deg_, roll_damping_, restoring_;
+      broaching_deg_, roll_damping_;
+  FourDofModelFlags model_flags_;
   std::vector<std::string> sets_;
   OutputOptions output_;
 };
@@ -375,14 +375,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     options.roll_damping = ship::RollDamping::from_extinction(ab[0], ab.size() == 2 ? ab[1] : 0.0,
                                                               2.0 * ship::kPi / period);
   }
-  if (restoring_ == "wave") {
-    if (!(steepness > 0.0))
-      throw cont::InputError("--restoring", restoring_, "GZ on the wave needs --steepness > 0");
-    options.restoring = ship::Restoring::OnTheWave;
-    options.restoring_steepness = steepness;
-  } else if (!restoring_.empty() && restoring_ != "calm") {
-    throw cont::InputError("--restoring", restoring_, "expected calm or wave");
-  }
+  model_flags_.apply(steepness, options);
   options.rudder_limit = ship::RudderLimit::Clamp;
   const FourDof model = [&] {
     try {
@@ -428,18 +421,18 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     max_roll = std::max(max_roll, std::abs(x[FourDof::kRoll]));
     max_deviation = std::max(max_deviation, std::abs(x[FourDof::kHeading] - p[FourDof::kCourse]));
   }
-  const nlohmann::json inputs{{"ship", ship.name()},
-                              {"model", model.name()},
-                              {"fn", fn},
-                              {"heading_deg", heading_deg},
-                              {"lambda_over_l", lambda_over_l},
-                              {"steepness", steepness},
-                              {"restoring", restoring_ == "wave" ? "wave" : "calm"},
-                              {"x0", vector_json(x0)},
-                              {"t_end", settings.t_end},
-                              {"dt", settings.dt},
-                              {"phi_max_deg", settings.capsize_roll / deg},
-                              {"broaching_deg", settings.broaching_heading / deg}};
+  nlohmann::json inputs{{"ship", ship.name()},
+                        {"model", model.name()},
+                        {"fn", fn},
+                        {"heading_deg", heading_deg},
+                        {"lambda_over_l", lambda_over_l},
+                        {"steepness", steepness},
+                        {"x0", vector_json(x0)},
+                        {"t_end", settings.t_end},
+                        {"dt", settings.dt},
+                        {"phi_max_deg", settings.capsize_roll / deg},
+                        {"broaching_deg", settings.broaching_heading / deg}};
+  inputs["forces"] = model_flags_.describe();
   const nlohmann::json settings_json{{"integrator", "SUNDIALS CVODES"},
                                      {"method", cont::to_string(integrator.method)},
                                      {"rtol", integrator.rtol},

@@ -6,6 +6,7 @@
 #include "analyses/io/csv.hpp"
 #include "analyses/io/value_range.hpp"
 #include "cont/core/errors.hpp"
+#include "ship/models/four_dof.hpp"
 
 namespace capsize_cli {
 
@@ -56,6 +57,32 @@ double positive_number(const std::string& text, const char* flag) {
   const double v = analyses::parse_number(text, flag);
   if (!(v > 0.0) || !std::isfinite(v)) throw cont::InputError(flag, text, "must be finite and > 0");
   return v;
+}
+
+void FourDofModelFlags::add_to(CLI::App& app) {
+  app.add_option("--restoring", restoring,
+                 "4-DOF restoring: calm (calm-water GZ, the default) or wave (GZ varying along the "
+                 "wave; its table takes some seconds)");
+  app.add_flag("--wave-lift", wave_lift,
+               "4-DOF: add the slender-body lift due to the wave particle velocity");
+}
+
+void FourDofModelFlags::apply(double steepness, ship::FourDofOptions& options) const {
+  options.wave_particle_lift = wave_lift;
+  if (restoring.empty() || restoring == "calm") return;
+  if (restoring != "wave")
+    throw cont::InputError("--restoring", restoring, "expected calm or wave");
+  if (std::isnan(steepness))
+    throw cont::InputError("--restoring", restoring,
+                           "GZ on the wave needs a single --steepness (its reference height)");
+  if (!(steepness > 0.0))
+    throw cont::InputError("--restoring", restoring, "GZ on the wave needs --steepness > 0");
+  options.restoring = ship::Restoring::OnTheWave;
+  options.restoring_steepness = steepness;
+}
+
+nlohmann::json FourDofModelFlags::describe() const {
+  return {{"restoring", restoring == "wave" ? "wave" : "calm"}, {"wave_particle_lift", wave_lift}};
 }
 
 }  // namespace capsize_cli

@@ -8,6 +8,10 @@
 #include <string>
 #include <string_view>
 
+namespace ship {
+struct FourDofOptions;
+}
+
 namespace capsize_cli {
 
 inline constexpr int kExitOk = 0;
@@ -52,5 +56,21 @@ double positive_number(const std::string& text, const char* flag);
 
 /// "1.5" for 1.5: numbers as users typed them in messages (shortest round-trip form).
 std::string number_text(double v);
+
+/// The force options of the 4-DOF model that `simulate --model 4dof`, `broaching` and `chart`
+/// share: --restoring calm|wave (GZ in calm water, or varying along the wave with the run's
+/// steepness as the table's reference) and --wave-lift (the slender-body lift due to the wave
+/// particle velocity); see ship/models/four_dof.hpp.
+struct FourDofModelFlags {
+  std::string restoring;
+  bool wave_lift = false;
+
+  void add_to(CLI::App& app);
+  /// Sets them in `options`; `steepness` is H/lambda of the run (NaN: several, which GZ on the
+  /// wave cannot take). Throws cont::InputError(flag, value, reason).
+  void apply(double steepness, ship::FourDofOptions& options) const;
+  /// {"restoring": "calm"|"wave", "wave_particle_lift": bool} for the metadata.
+  nlohmann::json describe() const;
+};
 
 }  // namespace capsize_cli

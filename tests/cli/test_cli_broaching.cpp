@@ -4,6 +4,7 @@
 // one line, nothing written).
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -67,6 +68,12 @@ TEST(CliBroaching, BadInputIsOneLineAndWritesNothing) {
        "--method"},
       {with({"chart", "a2-purse-seiner"}, with(kWave, {"--heading-deg", "0", "--fn", "0.2"})),
        "--out"},
+      {with(wave, {"--heading-deg", "0", "--restoring", "x"}), "--restoring"},
+      {with({"broaching", "a2-purse-seiner", "--lambda-over-l", "1.5", "--steepness",
+             "0.05:0.07:0.01", "--heading-deg", "0", "--restoring", "wave"},
+            {}),
+       "--restoring"},
+      {{"simulate", "cusp", "--t-end", "1", "--wave-lift"}, "--wave-lift"},
   };
   for (const auto& [args, key] : cases) {
     const auto r = cli_test::run(args);
@@ -76,6 +83,38 @@ TEST(CliBroaching, BadInputIsOneLineAndWritesNothing) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   EXPECT_EQ(dir.entries(), 0u);
+}
+
+// The optional forces of the model (--wave-lift, --restoring wave) reach the model and the
+// metadata: the slender-body lift moves the threshold at chi_c = -10 deg a little (not at
+// chi_c = 0, where it vanishes); GZ on the wave where the crest overtops the A-2's deck (H 5.6 m,
+// depth 3.07 m) is a solver failure (exit 3) that says where.
+TEST(CliBroaching, OptionalForcesOfTheModel) {
+  const auto base = with(with({"broaching", "a2-purse-seiner"}, kWave), {"--json"});
+  const auto plain = cli_test::run(with(base, {"--heading-deg", "-10"}));
+  const auto lift = cli_test::run(with(base, {"--heading-deg", "-10", "--wave-lift"}));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(lift.exit_code, 0) << lift.err;
+  const json p = json::parse(plain.out), l = json::parse(lift.out);
+  EXPECT_EQ(l["inputs"]["forces"]["wave_particle_lift"], true);
+  EXPECT_EQ(p["inputs"]["forces"]["wave_particle_lift"], false);
+  const double fn_plain = p["results"]["fn_cr"], fn_lift = l["results"]["fn_cr"];
+  std::cout << "[ CLI broaching ] chi_c -10 deg: Fn_cr " << fn_plain << ", with the wave lift "
+            << fn_lift << "\n";
+  EXPECT_GT(std::abs(fn_lift - fn_plain), 1e-5);
+  EXPECT_LT(std::abs(fn_lift - fn_plain), 1e-2);
+  const auto zero = cli_test::run(with(base, {"--heading-deg", "0", "--wave-lift"}));
+  const auto zero_plain = cli_test::run(with(base, {"--heading-deg", "0"}));
+  ASSERT_EQ(zero.exit_code, 0) << zero.err;
+  // The same connection (in the symmetric subspace the lift vanishes; its chi-derivative
+  // changes only the Newton iterations' Jacobian, not the solution).
+  EXPECT_NEAR(json::parse(zero.out)["results"]["fn_cr"].get<double>(),
+              json::parse(zero_plain.out)["results"]["fn_cr"].get<double>(), 1e-12);
+
+  const auto steep = cli_test::run(with(base, {"--heading-deg", "-10", "--restoring", "wave"}));
+  EXPECT_EQ(steep.exit_code, 3) << steep.err;
+  EXPECT_NE(steep.err.find("GZ on the wave"), std::string::npos) << steep.err;
+  EXPECT_NE(steep.err.find("xi_G/lambda"), std::string::npos) << steep.err;
 }
 
 // The chart by continuation and by time-domain runs: the first captured grid Fn of the runs

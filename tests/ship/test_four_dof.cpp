@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <complex>
 #include <iostream>
@@ -19,6 +18,7 @@
 #include "cont/equilibrium/equilibrium_problem.hpp"
 #include "cont/newton/newton.hpp"
 #include "ship/definition/ship_file.hpp"
+#include "ship/hull/lewis_section.hpp"
 #include "ship/hydrostatics/ship_hydrostatics.hpp"
 #include "ship/models/four_dof.hpp"
 #include "ship/models/surge_1dof.hpp"
@@ -63,6 +63,9 @@ class Models {
   const FourDof* decoupled() const {
     return get(decoupled_, [](ship::FourDofOptions& o) { o.lateral_coupling = false; });
   }
+  const FourDof* lift() const {
+    return get(lift_, [](ship::FourDofOptions& o) { o.wave_particle_lift = true; });
+  }
   // GZ varying along the wave, its table at H/lambda = kOnWaveSteepness (30 deg headings).
   static constexpr double kOnWaveSteepness = 0.05;
   const FourDof* on_wave() const {
@@ -88,7 +91,7 @@ class Models {
     return slot.get();
   }
   std::unique_ptr<ship::Surge1Dof> surge_;
-  mutable std::unique_ptr<FourDof> smooth_, clamp_, frozen_, decoupled_, on_wave_;
+  mutable std::unique_ptr<FourDof> smooth_, clamp_, frozen_, decoupled_, on_wave_, lift_;
 };
 
 const Models& models() {
@@ -162,9 +165,6 @@ TEST(FourDof, StatesParametersAndOptions) {
   EXPECT_EQ(m.smooth()->state_names().back(), "delta");
   ASSERT_EQ(m.frozen()->periodic_coordinates().size(), 2u);
   EXPECT_EQ(m.smooth()->periodic_coordinates().at(0).period, 1.0);
-  ship::FourDofOptions lift;
-  lift.wave_particle_lift = true;
-  EXPECT_THROW(FourDof(m.ship, lift), cont::InputError);
   // Roll damping: the ship's (given, or estimated by Ikeda's method), or the override.
   ship::FourDofOptions damped;
   damped.roll_damping = ship::RollDamping{0.05, 0.0, 0.2};
@@ -190,7 +190,8 @@ TEST(FourDof, JacobianMatchesFiniteDifferences) {
   const Models& m = models();
   std::mt19937 rng(7);
   double worst = 0.0;
-  for (const FourDof* model : {m.smooth(), m.clamp(), m.frozen(), m.decoupled(), m.on_wave()})
+  for (const FourDof* model :
+       {m.smooth(), m.clamp(), m.frozen(), m.decoupled(), m.on_wave(), m.lift()})
     for (int trial = 0; trial < 3; ++trial) {
       const cont::Vec x = random_state(*model, rng);
       const cont::Vec p = params(*model, 0.35 + 0.02 * trial, -0.2, kSteepness, 0.1);
@@ -219,7 +220,7 @@ TEST(FourDof, MirrorSymmetryMapsTheFieldOntoItself) {
   const Models& m = models();
   std::mt19937 rng(11);
   double worst = 0.0;
-  for (const FourDof* model : {m.smooth(), m.clamp(), m.frozen(), m.on_wave()})
+  for (const FourDof* model : {m.smooth(), m.clamp(), m.frozen(), m.on_wave(), m.lift()})
     for (int trial = 0; trial < 5; ++trial) {
       cont::Vec x = random_state(*model, rng);
       // The clamp is exercised: a command beyond the rudder limit on every second trial.
@@ -503,11 +504,7 @@ TEST(FourDof, CalmWaterSteadyTurningIsLinearTheory) {
 // trough larger (seed 002 sec. 4, Kerwin 1955).
 TEST(FourDof, RestoringOnTheWave) {
   const Models& m = models();
-  const auto start = std::chrono::steady_clock::now();
   const FourDof& model = *m.on_wave();
-  std::cout << "[ FourDof  ] model with GZ on the wave (36 x 8 x 12 grid) built in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-            << " s\n";
   const ship::ShipHydrostatics h(m.ship);
   const double ref = Models::kOnWaveSteepness;
   const ship::RegularWave wave = ship::RegularWave::from_ratios(m.ship.length(), kLambdaOverL, ref);
@@ -564,4 +561,74 @@ TEST(FourDof, RestoringOnTheWave) {
   ship::FourDofOptions bad;
   bad.restoring = ship::Restoring::OnTheWave;
   EXPECT_THROW(FourDof(m.ship, bad), cont::InputError);  // no reference steepness
+}
+
+// The lift due to the wave particle velocity (slender-body theory) of a box barge: m(x) is
+// constant (one Lewis section) along the hull, so the integrals of FourDof's formula have closed
+// forms: with A = omega zeta_w sin(chi) e^{-kT/2}, phase(x) = k xi_G + k cos(chi) x,
+//   Y_L = A m [-k xi' int sin(phase) dx + u cos(phase(x_A))],
+//   N_L = A m [-k xi' int x sin(phase) dx + u int cos(phase) dx + u x_A cos(phase(x_A))],
+// xi' = d xi_G/dt, K_L = -z_H Y_L. The model's (the field with the lift minus without, times
+// the virtual inertias) against them; zero at chi = 0, linear in H.
+TEST(FourDof, WaveParticleLiftOfABoxBarge) {
+  const ship::Ship barge = ship::load_ship("box-barge");
+  ship::FourDofOptions o;
+  o.lambda_over_l = 1.5;
+  o.righting_lever_heels = 36;
+  o.wave_force_headings = 36;
+  const FourDof plain(barge, o);
+  o.wave_particle_lift = true;
+  const FourDof lifted(barge, o);
+
+  const double length = 50.0, breadth = 10.0, draught = 2.5, rho = barge.water_density();
+  const double k = lifted.wave_number(), omega = k * lifted.celerity();
+  const double m = ship::lewis_section(0.5 * breadth, draught, 1.0).sway_added_mass(rho);
+  double worst = 0.0;
+  for (double chi : {-0.3, 0.2, 1.0}) {
+    cont::Vec x = cont::Vec::Zero(8);
+    x[FourDof::kPosition] = 0.13;
+    x[FourDof::kSurge] = 0.9 * lifted.celerity();
+    x[FourDof::kSway] = 0.4;
+    x[FourDof::kHeading] = chi;
+    const double steepness = 0.04;
+    const cont::Vec p = params(lifted, 0.3, chi, steepness);
+    const cont::Vec df = lifted(0.0, x, p) - plain(0.0, x, p);
+    const double y = df[FourDof::kSway] * lifted.sway_virtual_mass();
+    const double n = df[FourDof::kYawRate] * lifted.yaw_virtual_inertia();
+    const double kk = df[FourDof::kRollRate] * lifted.roll_virtual_inertia();
+
+    const double zeta = 0.5 * steepness * lifted.wavelength(), u = x[FourDof::kSurge];
+    const double xi_g = x[FourDof::kPosition] * lifted.wavelength();
+    const double xi_rate =
+        u * std::cos(chi) - x[FourDof::kSway] * std::sin(chi) - lifted.celerity();
+    const double a = omega * zeta * std::sin(chi) * std::exp(-0.5 * k * draught);
+    const double kx = k * std::cos(chi), xa = -0.5 * length, xf = 0.5 * length;  // LCG 0
+    const auto phase = [&](double xx) { return k * xi_g + kx * xx; };
+    const double int_sin = (std::cos(phase(xa)) - std::cos(phase(xf))) / kx;
+    const double int_cos = (std::sin(phase(xf)) - std::sin(phase(xa))) / kx;
+    const auto x_sin = [&](double xx) {
+      return -xx * std::cos(phase(xx)) / kx + std::sin(phase(xx)) / (kx * kx);
+    };
+    const double int_x_sin = x_sin(xf) - x_sin(xa);
+    const double y_exact = a * m * (-k * xi_rate * int_sin + u * std::cos(phase(xa)));
+    const double n_exact =
+        a * m * (-k * xi_rate * int_x_sin + u * int_cos + u * xa * std::cos(phase(xa)));
+    const double y_err = std::abs(y - y_exact) / std::abs(y_exact);
+    const double n_err = std::abs(n - n_exact) / std::abs(n_exact);
+    worst = std::max({worst, y_err, n_err});
+    EXPECT_LT(y_err, 2e-3) << "chi " << chi << ": Y_L " << y << " vs " << y_exact;
+    EXPECT_LT(n_err, 2e-3) << "chi " << chi << ": N_L " << n << " vs " << n_exact;
+    EXPECT_NEAR(kk, -lifted.lateral_force_depth() * y, 1e-9 * std::abs(kk) + 1e-12);
+    // Linear in the wave height, absent in following seas.
+    const cont::Vec p2 = params(lifted, 0.3, chi, 2.0 * steepness);
+    const cont::Vec df2 = lifted(0.0, x, p2) - plain(0.0, x, p2);
+    EXPECT_NEAR(df2[FourDof::kSway], 2.0 * df[FourDof::kSway], 1e-9 * std::abs(df[FourDof::kSway]));
+    x[FourDof::kHeading] = 0.0;
+    const cont::Vec d0 = lifted(0.0, x, p) - plain(0.0, x, p);
+    EXPECT_EQ(d0[FourDof::kSway], 0.0);
+    EXPECT_EQ(d0[FourDof::kYawRate], 0.0);
+  }
+  std::cout << "[ FourDof  ] slender-body wave lift of the box barge against the closed form: "
+               "worst relative error "
+            << worst << " (m = " << m << " kg/m)\n";
 }

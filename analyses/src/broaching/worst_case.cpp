@@ -28,7 +28,7 @@ struct Search {
   const ship::FourDof& model(double lambda_over_l) {
     auto& m = models[lambda_over_l];
     if (!m) {
-      ship::FourDofOptions o;
+      ship::FourDofOptions o = settings->model;
       o.lambda_over_l = lambda_over_l;
       m = std::make_unique<ship::FourDof>(*ship, o);
     }

@@ -1,7 +1,10 @@
 #include "ship/hydrostatics/righting_lever_table.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
+
+#include "cont/core/errors.hpp"
 
 #include "ship/waves/regular_wave.hpp"
 
@@ -66,7 +69,17 @@ WaveRightingLeverTable::WaveRightingLeverTable(const HullIntegrator& hull, const
     const double p = static_cast<double>(j) / positions;
     positions_.push_back(p);
     const WaterSurface s(wave, p * wave.length, heading);
-    const std::vector<double> gz = gz_on_grid(hull, g, s, heels_, symmetric, guess, options);
+    std::vector<double> gz;
+    try {
+      gz = gz_on_grid(hull, g, s, heels_, symmetric, guess, options);
+    } catch (const cont::NumericalError& e) {
+      std::ostringstream where;
+      where.precision(4);
+      where << "GZ on the wave (H " << wave.height << " m, lambda " << wave.length
+            << " m) with G at xi_G/lambda " << p << ", heading " << heading * 180.0 / kPi
+            << " deg: " << e.tried();
+      throw cont::NumericalError(e.algorithm(), where.str());
+    }
     for (int i = 0; i < heels; ++i) gz_(i, j) = gz[static_cast<std::size_t>(i)];
   }
   spline_ = PeriodicBicubicSpline(-kPi, 2.0 * kPi, 0.0, 1.0, gz_);

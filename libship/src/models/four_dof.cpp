@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cont/core/errors.hpp"
+#include "ship/hull/lewis_section.hpp"
 #include "ship/hydrostatics/ship_hydrostatics.hpp"
 #include "ship/manoeuvring/rudder_normal_force.hpp"
 
@@ -31,9 +32,6 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
       resistance_(ship.resistance()),
       thrust_(ship.propeller().thrust_polynomial(ship.water_density())) {
   const std::string& source = ship.source();
-  if (options.wave_particle_lift)
-    throw cont::InputError("FourDofOptions", "wave_particle_lift",
-                           "the lift due to the wave particle velocity is not implemented");
   if (!(options.lambda_over_l > 0.0) || !std::isfinite(options.lambda_over_l))
     throw cont::InputError("FourDofOptions", "lambda_over_l", "must be positive");
   if (options.righting_lever_heels < 8 || options.righting_lever_heels % 2 != 0)
@@ -126,6 +124,35 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
     const double g1 = area[i + 1] * std::exp(-0.5 * k_ * draught[i + 1]);
     surge_sections_.push_back({0.5 * (xs[i + 1] - xs[i]), 0.5 * (xs[i + 1] + xs[i]) - g.lcg,
                                0.5 * (g0 + g1), 0.5 * (g1 - g0)});
+  }
+
+  // Points of the slender-body lift quadrature: m(x) e^{-k d(x)/2} from the Lewis section of each
+  // station (zero-frequency sway added mass), linear between stations, integrated by the
+  // trapezoidal rule on at least 60 points per ship length and per wavelength (relative error
+  // ~ (k h)^2 / 12 < 1e-3).
+  std::vector<double> lift_mass(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double breadth = hull.breadth()[i], depth = draught[i];
+    double m = 0.0;
+    if (breadth > 0.0 && depth > 0.0 && area[i] > 0.0)
+      m = lewis_section(0.5 * breadth, depth, std::min(area[i] / (breadth * depth), 1.0))
+              .sway_added_mass(rho_);
+    lift_mass[i] = m * std::exp(-0.5 * k_ * depth);
+  }
+  const double spacing = std::min(length_, lambda_) / 60.0;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil((xs[i + 1] - xs[i]) / spacing)));
+    for (int j = 0; j < pieces; ++j) {
+      const double t = static_cast<double>(j) / pieces;
+      lift_stations_.push_back({(1 - t) * xs[i] + t * xs[i + 1] - g.lcg, 0.0,
+                                (1 - t) * lift_mass[i] + t * lift_mass[i + 1]});
+    }
+  }
+  lift_stations_.push_back({xs.back() - g.lcg, 0.0, lift_mass.back()});
+  for (std::size_t i = 0; i + 1 < lift_stations_.size(); ++i) {
+    const double h = lift_stations_[i + 1].x - lift_stations_[i].x;
+    lift_stations_[i].weight += 0.5 * h;
+    lift_stations_[i + 1].weight += 0.5 * h;
   }
 
   const ShipHydrostatics hydrostatics(ship);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "analyses/broaching/broaching_threshold.hpp"
+#include "ship/models/four_dof.hpp"
 
 namespace ship {
 class Ship;
@@ -23,6 +24,7 @@ class Ship;
 namespace analyses {
 
 struct WorstCaseSettings {
+  ship::FourDofOptions model;  // the forces of the models built (lambda_over_l set per case)
   double course_min = 0.0, course_max = 0.0;  // chi_c [rad] (equal: fixed)
   double lambda_min = 1.5, lambda_max = 1.5;  // lambda/L (equal: fixed)
   double relative_tolerance = 1e-4;           // on the variables, relative to their range

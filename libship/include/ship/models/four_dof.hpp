@@ -50,8 +50,7 @@
 //   left out (the rudder is weaker than with a propeller race). X_R = -F_N sin delta,
 //   Y_R = -F_N cos delta, N_R = -x_R F_N cos delta, K_R = z_R F_N cos delta (seed-001 digest 3.5
 //   with a_H = t_R = 0), x_R the rudder's x from G (< 0), z_R = KG - rudder height (below G).
-// - Froude-Krylov wave forces, linear in the amplitude zeta_w = H/2 (no lift due to the wave
-//   particle velocity: see wave_particle_lift below):
+// - Froude-Krylov wave forces, linear in the amplitude zeta_w = H/2:
 //     X_w = -rho g zeta_w k cos(chi) int S(x) e^{-k d(x)/2} sin(k xi_G + k cos(chi) x) dx,
 //   the sectional form of the SGISC surge force (forces/froude_krylov_surge.hpp) with the
 //   longitudinal wave number k cos chi along the hull (x from G); at chi = 0 it is Surge1Dof's
@@ -59,6 +58,24 @@
 //     Y_w, K_w, N_w: the linear Froude-Krylov force and moments of the 3-D hull at its calm
 //   attitude, finite beam included (forces/froude_krylov_linear.hpp, FroudeKrylovHeadingTable,
 //   exact depth attenuation), evaluated at heel 0 (their heel dependence is neglected).
+// - Lift due to the wave particle velocity (FourDofOptions::wave_particle_lift; off by default,
+//   seed 002 includes it with empirical corrections of Umeda et al. 1995b that are not
+//   available): pure slender-body theory. A strip fixed in space feels the body's sectional
+//   lateral added mass m(x) in the lateral particle velocity v_w(x) of the wave, and the force on
+//   it is the rate of change of their momentum following the strip, D/Dt = d/dt - u d/dx
+//   (the relative-motion force of slender-body theory beyond Froude-Krylov; J.N. Newman,
+//   Marine Hydrodynamics, 1977, ch. 7):
+//     Y_L = int D/Dt [m v_w] dx = int m dv_w/dt dx + u m(x_A) v_w(x_A),
+//     N_L = int x D/Dt [m v_w] dx = int x m dv_w/dt dx + u int m v_w dx + u x_A m(x_A) v_w(x_A),
+//     K_L = -z_H Y_L (the force at the centre of lateral pressure),
+//   m(x) = 0 at the bow, x_A the aftmost station (a transom carries the stern terms). The wave
+//   (elevation -zeta_w cos k xi, deep water, omega = k c) has the horizontal particle velocity
+//   -omega zeta_w e^{-kz} cos(k xi) along xi, and in body axes v_w = sin(chi) omega zeta_w
+//   e^{-k d(x)/2} cos(k xi(x)) (the depth attenuation at half the local draught, as X_w); it is
+//   steady in the wave-fixed frame, so dv_w/dt = (d v_w/d xi) d xi_G/dt (the r-terms of the
+//   body's turning are neglected). m(x) is the zero-frequency sway added mass of the Lewis
+//   section of the station's breadth, draught and area (hull/lewis_section.hpp), the
+//   low-encounter-frequency limit. Zero at chi = 0 and H = 0; odd in chi.
 // - Restoring: W GZ with the calm-water righting lever of the hull (CalmWaterRightingLever, a
 //   periodic C2 spline over the heel; Restoring::CalmWater, seed 002's model), or, with
 //   Restoring::OnTheWave, GZ varying along the wave:
@@ -123,8 +140,7 @@ struct FourDofOptions {
   RudderMode rudder = RudderMode::Autopilot;
   RudderLimit rudder_limit = RudderLimit::Smooth;
   bool lateral_coupling = true;  // false: surge decoupled from sway, yaw and roll (see above)
-  /// Hydrodynamic lift due to the wave particle velocity (slender-body theory, Umeda et al.
-  /// 1995b). Not implemented: no formula of it could be checked here; true is rejected.
+  /// Lift due to the wave particle velocity by slender-body theory (see above).
   bool wave_particle_lift = false;
   std::optional<RollDamping> roll_damping;  // overrides the ship's [roll_damping]
   int righting_lever_heels = 144;           // grid of the calm-water GZ spline (2.5 deg)
@@ -221,6 +237,16 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
 
   template <class S>
   S surge_wave_force(const S& heading, const S& xi_g, const S& amplitude) const;
+  struct LiftStation {  // one station of the slender-body lift quadrature
+    double x;           // from G [m]
+    double weight;      // trapezoidal weight [m]
+    double mass;        // m(x) e^{-k d(x)/2} [kg/m]
+  };
+  // Y_L and N_L (see above) at heading chi, G at xi_g, wave amplitude zeta, surge speed u and
+  // d xi_G/dt.
+  template <class S>
+  void wave_particle_lift(const S& chi, const S& xi_g, const S& zeta, const S& u, const S& xi_rate,
+                          S& y, S& n) const;
   template <class S>
   S limited(const S& command) const;
   template <class S>
@@ -246,6 +272,7 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
   Resistance resistance_;
   ThrustPolynomial thrust_;
   std::vector<SurgeWaveSection> surge_sections_;
+  std::vector<LiftStation> lift_stations_;  // aft to fore
   FroudeKrylovHeadingTable wave_table_;
   CalmWaterRightingLever gz_;
   WaveRightingLeverVariation gz_wave_;  // Restoring::OnTheWave only
@@ -281,6 +308,28 @@ S FourDof::surge_wave_force(const S& heading, const S& xi_g, const S& amplitude)
   }
   const S phase = k_ * xi_g;
   return -rho_ * kGravity * amplitude * kx * (sin(phase) * re + cos(phase) * im);
+}
+
+template <class S>
+void FourDof::wave_particle_lift(const S& chi, const S& xi_g, const S& zeta, const S& u,
+                                 const S& xi_rate, S& y, S& n) const {
+  using std::cos;
+  using std::sin;
+  const S amplitude = sin(chi) * (k_ * c_) * zeta;  // omega zeta_w sin(chi)
+  const S kx = k_ * cos(chi);
+  S dm_dt(0.0), x_dm_dt(0.0), m_v(0.0);  // int m dv/dt, int x m dv/dt, int m v (per amplitude)
+  for (const LiftStation& s : lift_stations_) {
+    const S phase = k_ * xi_g + kx * s.x;
+    const S sn = sin(phase), cs = cos(phase);
+    const double wm = s.weight * s.mass;
+    dm_dt -= wm * k_ * sn;
+    x_dm_dt -= wm * s.x * k_ * sn;
+    m_v += wm * cs;
+  }
+  const LiftStation& aft = lift_stations_.front();
+  const S stern = u * aft.mass * cos(k_ * xi_g + kx * aft.x);  // u m(x_A) v_w(x_A) / amplitude
+  y = amplitude * (dm_dt * xi_rate + stern);
+  n = amplitude * (x_dm_dt * xi_rate + u * m_v + aft.x * stern);
 }
 
 template <class S>
@@ -325,6 +374,10 @@ void FourDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
     n_w = w[5];
   }
 
+  S y_lift(0.0), n_lift(0.0);
+  if (coupled && options_.wave_particle_lift)
+    wave_particle_lift(chi, xi_g, zeta, u, S(u * cos(chi) - v * sin(chi) - c_), y_lift, n_lift);
+
   S x_lateral(0.0);
   if (coupled)
     x_lateral = (mass_ + added_.sway) * v * r +
@@ -336,13 +389,13 @@ void FourDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
 
   f[kPosition] = (u * cos(chi) - v * sin(chi) - c_) / lambda_;
   f[kSurge] = (thrust_(u, n) - resistance_(u) + x_w + x_lateral) / (mass_ + added_.surge);
-  f[kSway] =
-      (-(mass_ + added_.surge) * u * r + y_h - normal_force * cd + y_w) / (mass_ + added_.sway);
+  f[kSway] = (-(mass_ + added_.surge) * u * r + y_h - normal_force * cd + y_w + y_lift) /
+             (mass_ + added_.sway);
   f[kHeading] = r;
-  f[kYawRate] = (n_h - x_r_ * normal_force * cd + n_w) / (izz_ + added_.yaw);
+  f[kYawRate] = (n_h - x_r_ * normal_force * cd + n_w + n_lift) / (izz_ + added_.yaw);
   f[kRoll] = pr;
   f[kRollRate] =
-      (k_h + z_r_ * normal_force * cd + k_w + added_.surge * z_h_ * u * r -
+      (k_h + z_r_ * normal_force * cd + k_w - z_h_ * y_lift + added_.surge * z_h_ * u * r -
        mass_ * kGravity * restoring_lever(phi, x[kPosition], chi, S(p[kSteepness])) + damping) /
       (ixx_ + added_.roll);
   if (!frozen_) {
