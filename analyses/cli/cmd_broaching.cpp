@@ -25,6 +25,7 @@
 #include <optional>
 #include <sstream>
 
+#include "analyses/broaching/averaged_overtaken_motion.hpp"
 #include "analyses/broaching/broaching_threshold.hpp"
 #include "analyses/broaching/overtaken_motion.hpp"
 #include "analyses/broaching/worst_case.hpp"
@@ -102,6 +103,8 @@ class BroachingCommand : public Command {
     const double course = heading_deg * kDeg;
     const analyses::BroachingThreshold t = analyses::broaching_threshold(model, course, steepness);
     std::optional<analyses::OvertakenMotion> overtaken;
+    std::optional<cont::AveragedRotation> averaged;
+    std::string averaged_failure;
     double overtaken_fn = 0.0;
     if (!overtaken_fn_.empty()) {
       overtaken_fn = positive_number(overtaken_fn_, "--overtaken-fn");
@@ -109,6 +112,11 @@ class BroachingCommand : public Command {
         throw cont::InputError("--overtaken-fn", overtaken_fn_,
                                "must lie below the threshold Fn " + std::to_string(t.fn_cr));
       overtaken = analyses::overtaken_motion(model, overtaken_fn, course, steepness, t.fn_cr);
+      try {
+        averaged = analyses::averaged_overtaken_motion(model, overtaken_fn, course, steepness);
+      } catch (const cont::NumericalError& e) {
+        averaged_failure = e.what();  // the exact orbit stands; say why the estimate is missing
+      }
     }
     const double compute_s = clock.seconds();
 
@@ -130,6 +138,18 @@ class BroachingCommand : public Command {
         {"celerity", model.celerity()},
         {"seconds", compute_s}};
     if (!t.bvp) results["bvp_failure"] = t.bvp_failure;
+    if (overtaken) {
+      results["overtaken"] = {{"fn", overtaken_fn},
+                              {"period", overtaken->start.period},
+                              {"start", overtaken->start_method},
+                              {"unstable_multipliers", overtaken->start.floquet.unstable}};
+      if (averaged)
+        results["overtaken_averaged"] = {{"period", averaged->period()},
+                                         {"mean_u", averaged->mean[ship::FourDof::kSurge]},
+                                         {"dominant_multiplier", averaged->dominant_multiplier()}};
+      else
+        results["overtaken_averaged"] = {{"failure", averaged_failure}};
+    }
 
     if (out) {
       nlohmann::json meta = analyses::run_metadata("broaching", invocation.arguments);
@@ -220,6 +240,14 @@ class BroachingCommand : public Command {
           if (sp.type != cont::PointType::Start && sp.type != cont::PointType::End)
             os << "; " << sp.label << " at Fn " << sp.point(f).p[ship::FourDof::kFn];
         os << '\n';
+        if (averaged)
+          os << "  averaged approximation at Fn " << overtaken_fn << ": period "
+             << averaged->period() << " s, mean u " << averaged->mean[ship::FourDof::kSurge]
+             << " m/s, largest non-trivial |multiplier| " << averaged->dominant_multiplier()
+             << '\n';
+        else
+          os << "  averaged approximation at Fn " << overtaken_fn << ": not found ("
+             << averaged_failure << ")\n";
       }
       if (out) os << "written to " << out->target().string() << '\n';
       invocation.out << os.str();

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "analyses/broaching/averaged_overtaken_motion.hpp"
 #include "analyses/broaching/broaching_threshold.hpp"
 #include "analyses/broaching/overtaken_motion.hpp"
 #include "analyses/broaching/stability_chart.hpp"
@@ -323,3 +324,49 @@ TEST(Broaching, OvertakenMotionEndsAtTheThreshold) {
 }
 
 }  // namespace
+
+// The averaged approximation of the overtaken motion against the exact (collocation) orbit at
+// Fn 0.25, chi_c = 0 and -10 deg: the period and the mean surge speed agree better the smaller
+// the waves (the neglected harmonics grow with the wave force), and at seed 002's steepness
+// within a few per cent; both say the motion is stable there.
+TEST(Broaching, AveragedOvertakenMotionApproachesTheOrbit) {
+  const Seed002& s = seed002();
+  const double fn = 0.25;
+  analyses::OvertakenMotionSettings settings;
+  settings.mesh = cont::CollocationMesh(30, 4);
+  settings.max_orbits = 2;
+  for (double course : {0.0, -10.0 * kDeg}) {
+    std::vector<double> errors;
+    for (double steepness : {kSteepness / 4, kSteepness / 2, kSteepness}) {
+      const analyses::OvertakenMotion exact =
+          analyses::overtaken_motion(*s.coupled, fn, course, steepness, fn + 0.01, settings);
+      const cont::AveragedRotation avg =
+          analyses::averaged_overtaken_motion(*s.coupled, fn, course, steepness);
+      const cont::PeriodicOrbit& orbit = exact.start;
+      double mean_u = 0.0;  // the orbit's time mean of u (uniform mesh points in tau)
+      const int m = 400;
+      for (int i = 0; i < m; ++i) mean_u += orbit((i + 0.5) / m)[FourDof::kSurge] / m;
+      // The exact orbit may span several waves (shift -m): compare per wave passage.
+      const double per_wave = orbit.period / std::abs(orbit.shift[FourDof::kPosition]);
+      const double error = std::abs(avg.period() / per_wave - 1.0);
+      errors.push_back(error);
+      std::cout << "[ Broaching ] averaged overtaken motion, chi_c " << course / kDeg
+                << " deg, H/lambda " << steepness << ": period " << avg.period()
+                << " s (collocation " << orbit.period << " s over "
+                << -orbit.shift[FourDof::kPosition] << " waves, rel. error " << error
+                << "), mean u " << avg.mean[FourDof::kSurge] << " m/s (" << mean_u
+                << "), dominant multiplier " << avg.dominant_multiplier() << " (collocation "
+                << std::abs(orbit.floquet.values[orbit.floquet.values.size() > 1 ? 1 : 0]) << ")\n";
+      // Per wave passage: the exact orbit over m waves has the m-th powers as multipliers.
+      const double exact_dominant = std::pow(std::abs(orbit.floquet.values[1]),
+                                             1.0 / std::abs(orbit.shift[FourDof::kPosition]));
+      EXPECT_NEAR(avg.dominant_multiplier(), exact_dominant, 0.01);
+      EXPECT_LT(avg.dominant_multiplier(), 1.0);
+      EXPECT_EQ(orbit.floquet.unstable, 0);
+      EXPECT_NEAR(avg.mean[FourDof::kSurge], mean_u, 0.05 * mean_u);
+    }
+    EXPECT_LT(errors[0], errors[1]);
+    EXPECT_LT(errors[1], errors[2]);
+    EXPECT_LT(errors[2], 0.05);
+  }
+}

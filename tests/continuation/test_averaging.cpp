@@ -7,12 +7,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cont/averaging/averaged_rotation.hpp"
 #include "cont/averaging/averaged_vector_field.hpp"
 #include "cont/core/autodiff_vector_field.hpp"
 #include "cont/core/errors.hpp"
 #include "cont/core/finite_difference.hpp"
 #include "cont/equilibrium/equilibrium_continuation.hpp"
+#include "cont/periodic/from_time_series.hpp"
 #include "cont/periodic/orbit_continuation.hpp"
+#include "cont/testbed/models.hpp"
 
 namespace {
 
@@ -233,3 +236,46 @@ TEST(AveragingTheorem, DuffingAmplitudeErrorIsFirstOrderInEps) {
 }
 
 }  // namespace
+
+// The averaged (van der Pol, one-harmonic) approximation of the pendulum's rotation
+// x'' + a x' + sin x = g against the collocation orbit: the faster the rotation (larger g/a), the
+// closer it is to one harmonic and the smaller the error of the period and the mean speed. The
+// nontrivial multiplier has the closed form exp(-a T) (Liouville: the trace of the Jacobian is
+// -a); the approximate orbit's monodromy approaches it.
+TEST(AveragedRotation, PendulumRotationApproachesCollocation) {
+  const cont::testbed::Pendulum pendulum;
+  const double a = 0.5;
+  std::vector<double> errors, multiplier_errors;
+  for (double g : {1.0, 2.0, 4.0}) {
+    cont::Vec p(2);
+    p << a, g;
+    cont::Vec x0(2);
+    x0 << 0.0, g / a;
+    const cont::PeriodicOrbit exact = cont::periodic_orbit_from_simulation(pendulum, p, x0);
+    const cont::AveragedRotation avg =
+        cont::averaged_rotation(pendulum, p, x0, g / a, /*rotation=*/0, /*direction=*/+1);
+    const double error = std::abs(avg.period() / exact.period - 1.0);
+    errors.push_back(error);
+    const double nontrivial = avg.dominant_multiplier();
+    std::printf(
+        "g = %.0f: period averaged %.8f, collocation %.8f (rel. error %.2e); multiplier "
+        "%.6f, exp(-a T) %.6f; mean speed %.6f, 2 pi / T %.6f\n",
+        g, avg.period(), exact.period, error, nontrivial, std::exp(-a * exact.period), avg.mean[1],
+        2 * M_PI / exact.period);
+    // Liouville for the approximate orbit's monodromy (trace -a): mu_1 mu_2 = exp(-a T).
+    ASSERT_EQ(avg.multipliers.size(), 2u);
+    EXPECT_NEAR(std::abs(avg.multipliers[0] * avg.multipliers[1]), std::exp(-a * avg.period()),
+                1e-9);
+    multiplier_errors.push_back(std::abs(nontrivial / std::exp(-a * exact.period) - 1.0));
+    EXPECT_NEAR(avg.mean[1], avg.frequency, 1e-10);  // <x'> = omega on a rotation
+    EXPECT_LT(std::abs(avg.newton.residual_norms.back()), 1e-10);
+  }
+  // The error falls at least fourfold per doubling of the torque (the neglected harmonics).
+  EXPECT_LT(errors[1], 0.25 * errors[0]);
+  EXPECT_LT(errors[2], 0.25 * errors[1]);
+  EXPECT_LT(errors[2], 1e-3);
+  // The nontrivial multiplier against the exact exp(-a T): as close as the orbit.
+  EXPECT_LT(multiplier_errors[0], 0.02);
+  EXPECT_LT(multiplier_errors[1], 1e-3);
+  EXPECT_LT(multiplier_errors[2], 1e-5);
+}

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analyses/broaching/averaged_overtaken_motion.hpp"
 #include "cont/core/errors.hpp"
 #include "cont/periodic/from_time_series.hpp"
 #include "ship/models/four_dof.hpp"
@@ -30,6 +31,32 @@ OvertakenMotion overtaken_motion(const ship::FourDof& model, double fn, double c
   x0[FourDof::kPosition] = 0.5;
   x0[FourDof::kSurge] = u0;
   x0[FourDof::kHeading] = course;
+  OvertakenMotion out;
+  // The start: the averaged approximation (one harmonic of the encounter), corrected by
+  // collocation on the mesh and once more on its equidistributed remesh; the time-domain run
+  // where that fails. (A run's return map contracts only as fast as the weakly damped roll
+  // decays, and off chi_c = 0 it may first accept the return after two waves: the one-wave orbit
+  // traversed twice.)
+  try {
+    const cont::AveragedRotation avg = averaged_overtaken_motion(model, fn, course, steepness);
+    cont::PeriodicOrbit guess;
+    guess.mesh = settings.mesh;
+    guess.values.resize(model.dim(), guess.mesh.points());
+    for (int k = 0; k < guess.mesh.points(); ++k)
+      guess.values.col(k) = avg.state_at(2.0 * ship::kPi * guess.mesh.time(k));
+    guess.period = avg.period();
+    guess.parameters = p;
+    guess.shift = cont::Vec::Zero(model.dim());
+    guess.shift[FourDof::kPosition] = -1.0;
+    cont::PeriodicOrbit corrected = cont::correct_periodic_orbit(model, guess);
+    corrected = cont::correct_periodic_orbit(model, cont::adapt_mesh(corrected));
+    corrected.floquet = cont::floquet_multipliers(model, corrected);
+    out.start = std::move(corrected);
+    out.start_method = "averaged approximation, corrected by collocation";
+  } catch (const cont::NumericalError&) {
+    out.start_method.clear();
+  }
+
   cont::TimeSeriesStartSettings start;
   // The roll mode may be damped weakly (a few tenths of a percent of critical): the return map
   // then contracts slowly, and the collocation corrector starts from a return within 1e-4.
@@ -37,8 +64,10 @@ OvertakenMotion overtaken_motion(const ship::FourDof& model, double fn, double c
   start.observation_time = 100.0 * encounter;
   start.return_tolerance = 1e-4;
   start.mesh = settings.mesh;
-  OvertakenMotion out;
-  out.start = cont::periodic_orbit_from_simulation(model, p, x0, start);
+  if (out.start_method.empty()) {
+    out.start = cont::periodic_orbit_from_simulation(model, p, x0, start);
+    out.start_method = "time-domain run, corrected by collocation";
+  }
 
   cont::OrbitSettings os;
   os.arclength.parameter_max = fn_max;

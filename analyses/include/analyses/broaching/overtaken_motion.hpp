@@ -2,13 +2,14 @@
 // The overtaken periodic motion of the surge-sway-yaw-roll model (seed 002 sec. 4.3): below the
 // broaching threshold the waves overtake the ship one after another and its motion is periodic
 // in the wave frame, a rotation (xi_G/lambda falls by one per period, the encounter period).
-// It is found from a time-domain run (cont::periodic_orbit_from_simulation: the rotation's
-// section xi_G/lambda = const, return map to 1e-6), converged by collocation with its exact
-// Floquet multipliers (periodic Schur), and continued in Fn towards the threshold
+// It is started from its averaged approximation (averaged_overtaken_motion.hpp; or, where that
+// fails, from a time-domain run, cont::periodic_orbit_from_simulation), converged by collocation
+// with its exact Floquet multipliers (periodic Schur), and continued in Fn towards the threshold
 // (cont::continue_periodic_orbits), where its period grows without bound: the family ends on the
 // heteroclinic cycle of the crest saddle. Folds of cycles, period doublings and Neimark-Sacker
 // points on the way are located: where the overtaken motion loses stability.
-// (The averaged approximation of seed 002 is not computed here.)
+
+#include <string>
 
 #include "cont/periodic/orbit_continuation.hpp"
 
@@ -25,7 +26,8 @@ struct OvertakenMotionSettings {
 };
 
 struct OvertakenMotion {
-  cont::PeriodicOrbit start;  // at the first Fn, from the simulation
+  cont::PeriodicOrbit start;  // at the first Fn
+  std::string start_method;   // how it was found (averaged approximation or time-domain run)
   cont::OrbitBranch family;   // continued in Fn (increasing, towards the threshold)
 };
 
