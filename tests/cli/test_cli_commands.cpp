@@ -51,7 +51,10 @@ TEST(CliModels, ListsTestbedAndShipModels) {
   for (const auto& m : j["testbed_models"]) names.push_back(m["name"]);
   for (const char* n : {"cusp", "ab", "lorenz", "brusselator", "bratu"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-  ASSERT_EQ(j["ship_models"].size(), 1u);
+  ASSERT_EQ(j["ship_models"].size(), 2u);
+  const auto& four = j["ship_models"][1];
+  EXPECT_EQ(four["name"], "surge-sway-yaw-roll");
+  EXPECT_EQ(four["state"], json({"xi_over_lambda", "u", "v", "chi", "r", "phi", "p", "delta"}));
   const auto& surge = j["ship_models"][0];
   EXPECT_EQ(surge["name"], "surge-1dof");
   EXPECT_EQ(surge["state"], json({"xi_over_lambda", "u"}));
@@ -147,6 +150,31 @@ TEST(CliContinue, SurgeModelFoldIsTheExistenceBoundary) {
                      "0.3", "--set", "lambda_over_l=2", "--set", "steepness=0.03"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("they exist for"), std::string::npos) << r.err;
+}
+
+// The 4-DOF model through the generic `continue`: at chi_c = 0 its surf-riding fold in fn is
+// Surge1Dof's (the lateral states vanish), whose closed form the test above checks.
+TEST(CliContinue, FourDofSurfRidingFoldIsSurge1Dofs) {
+  const auto fold_of = [](const json& j) {
+    std::vector<double> fns;
+    for (const auto& sp : j["branch"]["special_points"])
+      if (sp["type"] == "fold") fns.push_back(sp["parameters"]["fn"].get<double>());
+    return fns;
+  };
+  const auto four =
+      fold_of(run_json({"continue", "surge-sway-yaw-roll", "--ship", "a2-purse-seiner", "--from",
+                        "0.4", "--to", "0.1", "--set", "steepness=0.03", "--json"}));
+  const auto surge = fold_of(
+      run_json({"continue", "surge-1dof", "--ship", "a2-purse-seiner", "--from", "0.4", "--to",
+                "0.1", "--set", "steepness=0.03", "--set", "lambda_over_l=1.5", "--json"}));
+  ASSERT_EQ(four.size(), 1u);
+  ASSERT_EQ(surge.size(), 1u);
+  EXPECT_NEAR(four[0], surge[0], 1e-10);
+  // Below the fold: bad input, with the range of the surge balance.
+  const auto r = cli_test::run({"continue", "surge-sway-yaw-roll", "--ship", "a2-purse-seiner",
+                                "--from", "0.2", "--to", "0.3", "--set", "steepness=0.03"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the surge balance has them for"), std::string::npos) << r.err;
 }
 
 TEST(CliShip, CheckPrintsProvenance) {

@@ -244,6 +244,28 @@ TEST(CliSimulateFourDof, BroachingToPortEndsInCapsizeToStarboard) {
   EXPECT_NEAR(x[5].get<double>(), M_PI / 2, 1e-6);             // capsized to starboard
 }
 
+// Loss of stability on the crest: with GZ varying along the wave (--restoring wave) this ship
+// capsizes at Fn 0.3, chi_c -10 deg, H/lambda 0.05 within a minute while it keeps its course (no
+// broaching: the heading stays within a few degrees); with the calm-water GZ the same run rolls
+// about 18 deg and survives.
+TEST(CliSimulateFourDof, GzOnTheWaveCapsizesWithoutBroaching) {
+  const std::vector<std::string> run{"--fn",        "0.3",  "--heading-deg", "-10",
+                                     "--steepness", "0.05", "--t-end",       "80"};
+  std::vector<std::string> wave = run;
+  wave.insert(wave.end(), {"--restoring", "wave"});
+  const json on = four_dof_json(wave);
+  const json calm = four_dof_json(run);
+  EXPECT_EQ(on["results"]["outcome"], "capsize");
+  EXPECT_EQ(on["forces"]["restoring"], "wave");
+  EXPECT_LT(on["results"]["max_heading_deviation_deg"].get<double>(), 10.0);
+  EXPECT_TRUE(on["results"]["broaching_time"].is_null());
+  EXPECT_NE(calm["results"]["outcome"], "capsize");
+  EXPECT_LT(calm["results"]["max_abs_roll_deg"].get<double>(), 30.0);
+  std::cout << "[ 4dof CLI ] Fn 0.3, chi_c -10 deg, H/lambda 0.05: GZ on the wave: capsize at "
+            << on["results"]["capsize_time"] << " s; calm-water GZ: " << calm["results"]["outcome"]
+            << ", max |phi| " << calm["results"]["max_abs_roll_deg"] << " deg\n";
+}
+
 TEST(CliSimulateFourDof, CapsizeFromALargeHeelStopsAtTheEvent) {
   // Calm water, started at 80 deg heel rolling further at 0.2 rad/s: GZ of this low-GM ship
   // cannot stop it before 90 deg.

@@ -72,6 +72,7 @@ class Models {
     return get(on_wave_, [](ship::FourDofOptions& o) {
       o.restoring = ship::Restoring::OnTheWave;
       o.restoring_steepness = kOnWaveSteepness;
+      o.restoring_heels = 36;
       o.restoring_positions = 8;
       o.restoring_headings = 12;
     });

@@ -41,7 +41,7 @@ double relative_speed(const FourDof& model, const cont::Vec& x) {
 }
 
 // The crest-side surf-riding point at q (surf_riding_equilibria), or NumericalError.
-SurfRidingEquilibrium crest_saddle(const FourDof& model, const cont::Vec& q) {
+SurfRidingPoint crest_saddle(const FourDof& model, const cont::Vec& q) {
   const auto pair = surf_riding_equilibria(model, q);
   if (!pair || !pair->crest)
     throw cont::NumericalError(kAlgorithm,
@@ -53,7 +53,7 @@ SurfRidingEquilibrium crest_saddle(const FourDof& model, const cont::Vec& q) {
 
 // The capture fates common to the bracket and the manifold plots (side -1).
 void add_capture_fates(const FourDof& model, const cont::Vec& p, const BroachingSettings& settings,
-                       const std::optional<SurfRidingEquilibrium>& trough, const cont::Vec& scale,
+                       const std::optional<SurfRidingPoint>& trough, const cont::Vec& scale,
                        std::vector<cont::FateEvent>& events) {
   const double roll_max = settings.capsize_roll;
   events.push_back(cont::crossed_boundary(
@@ -98,7 +98,7 @@ cont::ConnectionSearch threshold_search(const FourDof& model, const cont::Vec& p
     fates.events.push_back(cont::crossed_boundary(
         "overtaken: periodic motion",
         [behind](const cont::Vec& x) { return behind - x[FourDof::kPosition]; }, +1));
-    std::optional<SurfRidingEquilibrium> trough;
+    std::optional<SurfRidingPoint> trough;
     if (const auto pair = surf_riding_equilibria(model, q)) trough = pair->trough;
     add_capture_fates(model, q, settings, trough, scale, fates.events);
     const cont::Vec t_x = target.x;

@@ -24,8 +24,8 @@ cont::Vec rest_state(const FourDof& model, const cont::Vec& p, double xi, double
   return x;
 }
 
-SurfRidingEquilibrium analysed(const FourDof& model, const cont::Vec& x, const cont::Vec& p) {
-  SurfRidingEquilibrium e;
+SurfRidingPoint analysed(const FourDof& model, const cont::Vec& x, const cont::Vec& p) {
+  SurfRidingPoint e;
   e.x = x;
   cont::Mat fx;
   model.jacobian(0.0, x, p, fx, nullptr);

@@ -2,11 +2,13 @@
 // (`--ship`), which the instance keeps alive.
 #include <cmath>
 
+#include "analyses/broaching/surf_riding_points.hpp"
 #include "analyses/io/csv.hpp"
 #include "analyses/models/model_catalogue.hpp"
 #include "analyses/surf_riding/existence.hpp"
 #include "cont/core/errors.hpp"
 #include "ship/definition/ship_file.hpp"
+#include "ship/models/four_dof.hpp"
 #include "ship/models/surge_1dof.hpp"
 #include "ship/propulsion/calm_water_speed.hpp"
 
@@ -16,6 +18,11 @@ std::vector<ModelInfo> ship_model_catalogue() {
   return {{"surge-1dof",
            "uncoupled surge in regular following waves (SGISC surf-riding model); its fold in fn "
            "is the existence boundary of surf-riding",
+           "fn", false, 0, true},
+          {"surge-sway-yaw-roll",
+           "surge, sway, yaw and roll in regular following and quartering waves with the "
+           "autopilot (seed 002), lambda/L = 1.5 (the `broaching` and `chart` commands take "
+           "others); its equilibria are surf-riding",
            "fn", false, 0, true}};
 }
 
@@ -47,26 +54,50 @@ cont::Vec surge_start_state(const cont::VectorField& field, const cont::Vec& p) 
                              "); they exist for " + range);
 }
 
+// The trough-side surf-riding equilibrium of the 4-DOF model at p (analyses/broaching), or an
+// InputError with the Froude numbers between which the reduced surge balance has equilibria.
+cont::Vec four_dof_start_state(const cont::VectorField& field, const cont::Vec& p) {
+  const auto& model = dynamic_cast<const ship::FourDof&>(field);
+  const auto pair = surf_riding_equilibria(model, p);
+  if (pair && pair->trough) return pair->trough->x;
+  if (pair && pair->crest) return pair->crest->x;
+  const SurfRidingRange range = surf_riding_range(model, p);
+  throw cont::InputError(
+      "--from", format_number(p[ship::FourDof::kFn]),
+      "no surf-riding equilibrium at this fn (chi_c = " + format_number(p[ship::FourDof::kCourse]) +
+          " rad, steepness = " + format_number(p[ship::FourDof::kSteepness]) +
+          "); the surge balance has them for " +
+          (std::isfinite(range.lower) ? format_number(range.lower) : std::string("0")) +
+          " <= fn <= " + format_number(range.celerity));
+}
+
 }  // namespace
 
 std::optional<ModelInstance> instantiate_ship_model(std::string_view name, std::string_view ship,
                                                     std::string_view size) {
-  if (name != "surge-1dof") return std::nullopt;
+  const bool four_dof = name == "surge-sway-yaw-roll";
+  if (name != "surge-1dof" && !four_dof) return std::nullopt;
+  const std::string model_name(name);
   if (ship.empty())
     throw cont::InputError("--ship", "missing",
-                           "model surge-1dof needs a ship: --ship NAME (built-in) or FILE");
+                           "model " + model_name + " needs a ship: --ship NAME (built-in) or FILE");
   if (!size.empty())
-    throw cont::InputError("--size", std::string(size), "model surge-1dof has no size");
+    throw cont::InputError("--size", std::string(size), "model " + model_name + " has no size");
   ModelInstance instance;
   instance.ship_definition = std::make_shared<const ship::Ship>(ship::load_ship(ship));
-  instance.field = std::make_unique<ship::Surge1Dof>(*instance.ship_definition);
+  if (four_dof) {
+    instance.field = std::make_unique<ship::FourDof>(*instance.ship_definition);
+    instance.start_state = four_dof_start_state;
+  } else {
+    instance.field = std::make_unique<ship::Surge1Dof>(*instance.ship_definition);
+    instance.start_state = surge_start_state;
+  }
   instance.default_parameter = "fn";
   instance.ship = instance.ship_definition->name();
-  instance.start_state = surge_start_state;
   // The propeller must reach every Froude number of the continuation (propeller.max_rate):
   // libship's conversion throws the InputError that names the highest reachable Fn.
   instance.check_parameter = [s = instance.ship_definition](int index, double value) {
-    if (index == ship::Surge1Dof::kFn) ship::propeller_rate_for_froude_number(*s, value);
+    if (index == 0) ship::propeller_rate_for_froude_number(*s, value);  // fn, both models
   };
   return instance;
 }

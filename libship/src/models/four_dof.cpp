@@ -44,6 +44,8 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
                              "GZ on the wave needs a reference steepness H/lambda in (0, 1/7)");
     if (!(options.restoring_cut_tolerance > 0.0 && options.restoring_cut_tolerance < 1e-2))
       throw cont::InputError("FourDofOptions", "restoring_cut_tolerance", "must be in (0, 1e-2)");
+    if (options.restoring_heels < 8 || options.restoring_heels % 2 != 0)
+      throw cont::InputError("FourDofOptions", "restoring_heels", "must be even and >= 8");
     if (options.restoring_positions < 4)
       throw cont::InputError("FourDofOptions", "restoring_positions", "must be >= 4");
     if (options.restoring_headings < 4 || options.restoring_headings % 2 != 0)
@@ -170,10 +172,17 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
     HullIntegratorOptions coarse;
     coarse.cut_tolerance = options.restoring_cut_tolerance;
     const ShipHydrostatics wave_hydrostatics(ship, coarse, hydrostatics.equilibrium_options());
+    // The calm-water GZ on the table's own heel grid (the change is subtracted node by node).
+    const CalmWaterRightingLever calm_on_grid =
+        options.restoring_heels == options.righting_lever_heels
+            ? gz_
+            : CalmWaterRightingLever(hydrostatics.integrator(), hydrostatics.loading(),
+                                     options.restoring_heels, upright,
+                                     hydrostatics.equilibrium_options());
     gz_wave_ = WaveRightingLeverVariation(
         wave_hydrostatics.integrator(), wave_hydrostatics.loading(),
-        RegularWave::from_ratios(length_, options.lambda_over_l, options.restoring_steepness), gz_,
-        options.restoring_positions, options.restoring_headings, upright,
+        RegularWave::from_ratios(length_, options.lambda_over_l, options.restoring_steepness),
+        calm_on_grid, options.restoring_positions, options.restoring_headings, upright,
         hydrostatics.equilibrium_options());
   }
 

@@ -46,7 +46,7 @@ struct SurfRidingGuess {
 /// The guesses from the reduced balance; nullopt if |F0| > R (no surf-riding points).
 std::optional<SurfRidingGuess> surf_riding_guess(const ship::FourDof& model, const cont::Vec& p);
 
-struct SurfRidingEquilibrium {
+struct SurfRidingPoint {
   cont::Vec x;
   cont::CVec eigenvalues;  // of f_x, by decreasing real part
   int unstable = 0;        // eigenvalues with Re > 0
@@ -58,7 +58,7 @@ struct SurfRidingEquilibrium {
 /// rudder's limit cannot, that equilibrium has ceased to exist (a fold in chi_c; in steep
 /// quartering waves the trough-side point goes first).
 struct SurfRidingPair {
-  std::optional<SurfRidingEquilibrium> crest, trough;
+  std::optional<SurfRidingPoint> crest, trough;
 };
 
 /// Both equilibria at p, each by Newton on the whole system from `guess` (default: the reduced

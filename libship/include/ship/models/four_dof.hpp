@@ -147,6 +147,7 @@ struct FourDofOptions {
   int wave_force_headings = 72;             // grid of the Froude-Krylov heading table
   Restoring restoring = Restoring::CalmWater;
   double restoring_steepness = 0.0;       // H_ref / lambda of Restoring::OnTheWave (required there)
+  int restoring_heels = 72;               // grid of Delta GZ over the heel (5 deg)
   int restoring_positions = 8;            // grid of Delta GZ over xi_G / lambda
   int restoring_headings = 12;            // grid of Delta GZ over the heading (30 deg)
   double restoring_cut_tolerance = 1e-5;  // curved waterline cuts, relative to the hull depth
