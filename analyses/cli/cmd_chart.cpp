@@ -7,7 +7,8 @@
 // (overtaken, coexistence, surf-riding, broaching). --out DIR: curves.csv (one row per course:
 // fold, threshold, celerity Fn, first stability change of the trough-side point),
 // stability_changes.csv, regions.csv (one row per grid point, with frozen_rudder_unstable: the
-// trough-side point exists and is unstable with the rudder held at its angle), metadata.json
+// trough-side point exists and is unstable with the rudder held at its angle, and that point's
+// heading and rudder angle, the coordinates of seed 002 fig. 9), metadata.json
 // and chart.png.
 // --method simulation draws the chart from one time-domain run per grid point instead
 // (analyses/broaching/simulated_chart.hpp, the rudder clamped exactly, runs of --t-end s,
@@ -330,12 +331,15 @@ class ChartCommand : public Command {
     csv.close();
   }
   static void write_regions(const analyses::StabilityChart& chart, const std::filesystem::path& f) {
-    analyses::CsvWriter csv(f, {"heading_deg", "fn", "region", "frozen_rudder_unstable"});
+    analyses::CsvWriter csv(f, {"heading_deg", "fn", "region", "frozen_rudder_unstable",
+                                "trough_heading_deg", "trough_rudder_deg"});
     for (std::size_t i = 0; i < chart.courses.size(); ++i)
       for (std::size_t j = 0; j < chart.froude_numbers.size(); ++j) {
-        csv << chart.courses[i] / kDeg << chart.froude_numbers[j]
-            << analyses::to_string(chart.regions[i][j])
-            << (chart.frozen_unstable.empty() ? 0 : static_cast<int>(chart.frozen_unstable[i][j]));
+        const analyses::ChartColumn& col = chart.columns[i];
+        const double fn = chart.froude_numbers[j];
+        csv << chart.courses[i] / kDeg << fn << analyses::to_string(chart.regions[i][j])
+            << (chart.frozen_unstable.empty() ? 0 : static_cast<int>(chart.frozen_unstable[i][j]))
+            << col.trough_heading_at(fn) / kDeg << col.trough_rudder_at(fn) / kDeg;
         csv.end_row();
       }
     csv.close();

@@ -217,6 +217,18 @@ TEST(Broaching, StabilityChartIsMirrorSymmetric) {
     }
     EXPECT_EQ(chart.regions[i], chart.regions[n - 1 - i]);
     EXPECT_EQ(chart.frozen_unstable[i], chart.frozen_unstable[n - 1 - i]);
+    // The equilibrium's heading and rudder (seed 002 fig. 9's coordinates): the autopilot's
+    // balance delta = delta_max tanh(-K_P (chi - chi_c) / delta_max) at r = 0, mirrored.
+    ASSERT_EQ(c.trough_heading.size(), c.trough_fn.size());
+    for (std::size_t k = 0; k < c.trough_fn.size(); ++k) {
+      const double command = model.rudder_command(c.trough_heading[k], 0.0, c.course);
+      const double dm = model.max_rudder_angle();
+      EXPECT_NEAR(c.trough_rudder[k], dm * std::tanh(command / dm), 1e-9);
+    }
+    for (double fn : fns)
+      if (std::isfinite(c.trough_heading_at(fn))) {
+        EXPECT_NEAR(c.trough_heading_at(fn), -m.trough_heading_at(fn), 1e-6);
+      }
   }
   // With the rudder frozen at chi_c = 0 (delta = 0) the Jacobian is the autopilot one without
   // the steering-gear row and column: the same count of unstable eigenvalues.
@@ -310,9 +322,22 @@ TEST(Broaching, OvertakenMotionEndsAtTheThreshold) {
     const cont::Point& q = sp.point(family);
     double closest = 1e9;
     for (const cont::Complex& m : q.eigenvalues) closest = std::min(closest, std::abs(m + 1.0));
+    // The mode that doubles: the flip eigenfunction's share of each state (RMS over the orbit,
+    // in the scales of broaching_state_scale).
+    const cont::Mat v = cont::flip_eigenfunction(*s.coupled, family.orbits[sp.index]);
+    const cont::Vec scale = analyses::broaching_state_scale(*s.coupled);
+    cont::Vec share(v.rows());
+    for (int i = 0; i < v.rows(); ++i) share[i] = v.row(i).norm() / scale[i];
+    share /= share.sum();
     std::cout << "[ Broaching ] overtaken motion, chi_c = 0: PD at Fn " << q.p[FourDof::kFn]
-              << ", period " << q.extra[0] << " s, |mu + 1| = " << closest << '\n';
+              << ", period " << q.extra[0] << " s, |mu + 1| = " << closest
+              << "; flip eigenfunction shares (xi, u, v, chi, r, phi, p, delta): "
+              << share.transpose() << '\n';
     EXPECT_LT(closest, 1e-5);
+    // Antisymmetric (the mirror's odd states only: no surge), mostly heading, yaw rate and
+    // rudder: the yaw-autopilot mode, excited parametrically by the encounter.
+    EXPECT_LT(share[FourDof::kPosition] + share[FourDof::kSurge], 1e-10);
+    EXPECT_GT(share[FourDof::kHeading] + share[FourDof::kYawRate] + share[FourDof::kRudder], 0.6);
   }
   ASSERT_EQ(pd.size() % 2, 0u);  // the family ends stable, as it starts
   for (const cont::Point& q : family.points) {

@@ -77,6 +77,8 @@ void append_trough(ChartColumn& col, const cont::Branch& branch, std::size_t fir
     if (!branch.points[i].stability_known()) continue;
     col.trough_fn.push_back(branch.points[i].p[FourDof::kFn]);
     col.trough_unstable.push_back(branch.points[i].unstable);
+    col.trough_heading.push_back(branch.points[i].x[FourDof::kHeading]);
+    col.trough_rudder.push_back(branch.points[i].x[FourDof::kRudder]);
     if (frozen)
       col.trough_frozen_unstable.push_back(
           frozen_unstable(*frozen, branch.points[i].x, branch.points[i].p));
@@ -167,11 +169,13 @@ std::string to_string(ChartRegion region) {
 
 namespace {
 
-// The value of the branch point nearest in Fn (-1 outside the branch's Fn range).
-int nearest_on_branch(const std::vector<double>& fns, const std::vector<int>& values, double fn) {
-  if (fns.empty() || values.size() != fns.size()) return -1;
+// The value of the branch point nearest in Fn (`outside` outside the branch's Fn range).
+template <class T>
+T nearest_on_branch(const std::vector<double>& fns, const std::vector<T>& values, double fn,
+                    T outside = T(-1)) {
+  if (fns.empty() || values.size() != fns.size()) return outside;
   const auto [lo, hi] = std::minmax_element(fns.begin(), fns.end());
-  if (fn < *lo || fn > *hi) return -1;
+  if (fn < *lo || fn > *hi) return outside;
   std::size_t best = 0;
   for (std::size_t i = 1; i < fns.size(); ++i)
     if (std::abs(fns[i] - fn) < std::abs(fns[best] - fn)) best = i;
@@ -186,6 +190,14 @@ int ChartColumn::trough_unstable_at(double fn) const {
 
 int ChartColumn::trough_frozen_unstable_at(double fn) const {
   return nearest_on_branch(trough_fn, trough_frozen_unstable, fn);
+}
+
+double ChartColumn::trough_heading_at(double fn) const {
+  return nearest_on_branch(trough_fn, trough_heading, fn, kNaN);
+}
+
+double ChartColumn::trough_rudder_at(double fn) const {
+  return nearest_on_branch(trough_fn, trough_rudder, fn, kNaN);
 }
 
 StabilityChart stability_chart(const FourDof& model, const std::vector<double>& courses,

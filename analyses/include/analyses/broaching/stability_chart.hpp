@@ -35,7 +35,7 @@
 // then unstable, i.e. kept only by the autopilot's action, no fixed rudder angle holds the ship
 // there (seed 002 fig. 9 shades the region where the trough-side point is a saddle for every
 // rudder angle; here the check is at the chart's chi_c, whose equilibrium heading differs from
-// chi_c by delta / K_P).
+// chi_c by delta / K_P: regions.csv gives that heading and angle, the coordinates of fig. 9).
 
 #include <cstddef>
 #include <string>
@@ -74,12 +74,18 @@ struct ChartColumn {
   std::vector<double> trough_fn;
   std::vector<int> trough_unstable;
   std::vector<int> trough_frozen_unstable;  // with the rudder frozen (empty without a model)
+  /// The equilibrium's heading chi and rudder angle delta [rad] at each point: the coordinates
+  /// of seed 002 fig. 9 (its frozen-rudder region lies in (chi, Fn); delta = -K_P (chi - chi_c)).
+  std::vector<double> trough_heading, trough_rudder;
   std::string failure;  // why something of this column is missing (empty: complete)
   /// Unstable eigenvalues of the trough-side point at fn by the nearest branch point below it
   /// (-1 outside the branch).
   int trough_unstable_at(double fn) const;
   /// The same with the rudder frozen (-1 outside the branch or without the frozen model).
   int trough_frozen_unstable_at(double fn) const;
+  /// The equilibrium's heading and rudder angle [rad] at fn (NaN outside the branch).
+  double trough_heading_at(double fn) const;
+  double trough_rudder_at(double fn) const;
 };
 
 struct StabilityChart {
