@@ -49,5 +49,6 @@ std::unique_ptr<Command> make_parametric_roll_command();
 std::unique_ptr<Command> make_hydro_command();
 std::unique_ptr<Command> make_broaching_command();
 std::unique_ptr<Command> make_chart_command();
+std::unique_ptr<Command> make_bifurcation_command();
 
 }  // namespace capsize_cli

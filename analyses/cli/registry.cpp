@@ -22,6 +22,9 @@ const std::vector<CommandSpec>& commands() {
        make_broaching_command},
       {"chart", "Stability chart of the 4-DOF model over heading and Fn (CSV, PNG)",
        make_chart_command},
+      {"bifurcation",
+       "Bifurcation diagram of the overtaken periodic motion in wave height or heading (CSV, PNG)",
+       make_bifurcation_command},
       {"hydro", "Strip theory: section and global added mass and damping, heave and pitch RAOs",
        make_hydro_command},
   };

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "analyses/bifurcation/overtaken_bifurcation_diagram.hpp"
 #include "analyses/broaching/averaged_overtaken_motion.hpp"
 #include "analyses/broaching/broaching_threshold.hpp"
 #include "analyses/broaching/overtaken_motion.hpp"
@@ -394,4 +395,48 @@ TEST(Broaching, AveragedOvertakenMotionApproachesTheOrbit) {
     EXPECT_LT(errors[1], errors[2]);
     EXPECT_LT(errors[2], 0.05);
   }
+}
+
+// The bifurcation diagram against the steepness at chi_c = 0, Fn 0.281 (inside the
+// period-doubling window of the Fn family at H/lambda = 1/9.2): the period-1 motion loses
+// stability at a PD below 1/9.2, the doubled family switched to there breaks the mirror
+// symmetry (roll to port at one wave passage, to starboard at the next) and is stable near its
+// PD; the period-1 motion is upright throughout.
+TEST(Broaching, BifurcationDiagramInTheSteepness) {
+  const FourDof& model = *seed002().coupled;
+  analyses::OvertakenBifurcationSettings settings;
+  settings.mesh = cont::CollocationMesh(30, 4);
+  settings.max_orbits = 80;
+  settings.max_branches = 2;
+  const analyses::OvertakenBifurcationDiagram d = analyses::overtaken_bifurcation_diagram(
+      model, 0.281, 0.0, kSteepness, FourDof::kSteepness, 0.06, kSteepness, settings);
+  ASSERT_GE(d.families.size(), 1u);
+  const auto pd = d.families[0].special(cont::PointType::PeriodDoubling);
+  std::cout << "[ Broaching ] bifurcation diagram in H/lambda at Fn 0.281, chi_c 0: "
+            << d.families[0].orbits.size() << " orbits (" << d.families[0].stop_reason << "), "
+            << pd.size() << " PD";
+  for (const auto& sp : pd)
+    std::cout << " at H/lambda " << sp.point(d.families[0]).p[FourDof::kSteepness];
+  std::cout << "; " << d.families.size() << " families, " << d.section.size() << " wave passages\n";
+  ASSERT_GE(pd.size(), 1u);
+  ASSERT_EQ(d.families.size(), 2u);
+  for (const analyses::WavePassage& w : d.section) {
+    if (w.family == 0) {
+      EXPECT_EQ(w.passage, 0);
+      EXPECT_NEAR(w.x[FourDof::kRoll], 0.0, 1e-8);
+    }
+  }
+  // The doubled family: two passages per orbit, roll of opposite signs.
+  const cont::OrbitBranch& doubled = d.families[1];
+  EXPECT_NEAR(doubled.orbits.back().shift[FourDof::kPosition], -2.0, 1e-12);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < doubled.orbits.size(); ++k) {
+    const auto xs = analyses::wave_passages(doubled.orbits[k], FourDof::kPosition);
+    ASSERT_EQ(xs.size(), 2u);
+    EXPECT_NEAR(xs[0][FourDof::kRoll], -xs[1][FourDof::kRoll], 1e-6);
+    largest = std::max(largest, std::abs(xs[0][FourDof::kRoll]));
+  }
+  std::cout << "[ Broaching ] doubled family: " << doubled.orbits.size()
+            << " orbits, largest roll at a wave passage " << largest / kDeg << " deg\n";
+  EXPECT_GT(largest, 1e-3);
 }

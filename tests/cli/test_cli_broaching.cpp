@@ -74,6 +74,18 @@ TEST(CliBroaching, BadInputIsOneLineAndWritesNothing) {
             {}),
        "--restoring"},
       {{"simulate", "cusp", "--t-end", "1", "--wave-lift"}, "--wave-lift"},
+      {{"bifurcation", "a2-purse-seiner", "--model", "6dof", "--param", "wave-height", "--from",
+        "3", "--to", "5", "--fn", "0.28", "--lambda-over-l", "1.5", "--out", out},
+       "--model"},
+      {{"bifurcation", "a2-purse-seiner", "--model", "4dof", "--param", "draught", "--from", "3",
+        "--to", "5", "--fn", "0.28", "--lambda-over-l", "1.5", "--out", out},
+       "--param"},
+      {{"bifurcation", "a2-purse-seiner", "--model", "4dof", "--param", "wave-height", "--from",
+        "3", "--to", "9", "--fn", "0.28", "--lambda-over-l", "1.5", "--out", out},
+       "--to"},
+      {{"bifurcation", "a2-purse-seiner", "--model", "4dof", "--param", "heading", "--from", "0",
+        "--to", "-10", "--fn", "0.28", "--lambda-over-l", "1.5", "--out", out},
+       "--steepness"},
   };
   for (const auto& [args, key] : cases) {
     const auto r = cli_test::run(args);

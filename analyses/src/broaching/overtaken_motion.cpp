@@ -9,14 +9,13 @@
 
 namespace analyses {
 
-OvertakenMotion overtaken_motion(const ship::FourDof& model, double fn, double course,
-                                 double steepness, double fn_max,
-                                 const OvertakenMotionSettings& settings) {
+cont::PeriodicOrbit overtaken_orbit(const ship::FourDof& model, double fn, double course,
+                                    double steepness, const cont::CollocationMesh& mesh,
+                                    std::string* method) {
   using ship::FourDof;
   if (model.frozen_rudder())
     throw cont::InputError("overtaken motion", "model", "needs the autopilot variant");
-  if (!(fn > 0.0 && fn < fn_max))
-    throw cont::InputError("overtaken motion", "fn", "must satisfy 0 < fn < fn_max");
+  if (!(fn > 0.0)) throw cont::InputError("overtaken motion", "fn", "must be > 0");
   cont::Vec p = model.parameters().defaults();
   p[FourDof::kFn] = fn;
   p[FourDof::kCourse] = course;
@@ -25,22 +24,14 @@ OvertakenMotion overtaken_motion(const ship::FourDof& model, double fn, double c
   const double c = model.celerity();
   if (!(u0 * std::cos(course) < c))
     throw cont::InputError("overtaken motion", "fn", "the calm-water speed reaches the celerity");
-  // One encounter period of the calm-water speed: the time scale of the run.
-  const double encounter = model.wavelength() / (c - u0 * std::cos(course));
-  cont::Vec x0 = cont::Vec::Zero(model.dim());
-  x0[FourDof::kPosition] = 0.5;
-  x0[FourDof::kSurge] = u0;
-  x0[FourDof::kHeading] = course;
-  OvertakenMotion out;
-  // The start: the averaged approximation (one harmonic of the encounter), corrected by
-  // collocation on the mesh and once more on its equidistributed remesh; the time-domain run
-  // where that fails. (A run's return map contracts only as fast as the weakly damped roll
-  // decays, and off chi_c = 0 it may first accept the return after two waves: the one-wave orbit
-  // traversed twice.)
+  // The averaged approximation (one harmonic of the encounter), corrected by collocation on the
+  // mesh and once more on its equidistributed remesh; the time-domain run where that fails. (A
+  // run's return map contracts only as fast as the weakly damped roll decays, and off chi_c = 0
+  // it may first accept the return after two waves: the one-wave orbit traversed twice.)
   try {
     const cont::AveragedRotation avg = averaged_overtaken_motion(model, fn, course, steepness);
     cont::PeriodicOrbit guess;
-    guess.mesh = settings.mesh;
+    guess.mesh = mesh;
     guess.values.resize(model.dim(), guess.mesh.points());
     for (int k = 0; k < guess.mesh.points(); ++k)
       guess.values.col(k) = avg.state_at(2.0 * ship::kPi * guess.mesh.time(k));
@@ -51,24 +42,36 @@ OvertakenMotion overtaken_motion(const ship::FourDof& model, double fn, double c
     cont::PeriodicOrbit corrected = cont::correct_periodic_orbit(model, guess);
     corrected = cont::correct_periodic_orbit(model, cont::adapt_mesh(corrected));
     corrected.floquet = cont::floquet_multipliers(model, corrected);
-    out.start = std::move(corrected);
-    out.start_method = "averaged approximation, corrected by collocation";
+    if (method) *method = "averaged approximation, corrected by collocation";
+    return corrected;
   } catch (const cont::NumericalError&) {
-    out.start_method.clear();
   }
-
-  cont::TimeSeriesStartSettings start;
   // The roll mode may be damped weakly (a few tenths of a percent of critical): the return map
   // then contracts slowly, and the collocation corrector starts from a return within 1e-4.
+  const double encounter = model.wavelength() / (c - u0 * std::cos(course));
+  cont::Vec x0 = cont::Vec::Zero(model.dim());
+  x0[FourDof::kPosition] = 0.5;
+  x0[FourDof::kSurge] = u0;
+  x0[FourDof::kHeading] = course;
+  cont::TimeSeriesStartSettings start;
   start.transient = 100.0 * encounter;
   start.observation_time = 100.0 * encounter;
   start.return_tolerance = 1e-4;
-  start.mesh = settings.mesh;
-  if (out.start_method.empty()) {
-    out.start = cont::periodic_orbit_from_simulation(model, p, x0, start);
-    out.start_method = "time-domain run, corrected by collocation";
-  }
+  start.mesh = mesh;
+  if (method) *method = "time-domain run, corrected by collocation";
+  return cont::periodic_orbit_from_simulation(model, p, x0, start);
+}
 
+OvertakenMotion overtaken_motion(const ship::FourDof& model, double fn, double course,
+                                 double steepness, double fn_max,
+                                 const OvertakenMotionSettings& settings) {
+  using ship::FourDof;
+  if (!(fn > 0.0 && fn < fn_max))
+    throw cont::InputError("overtaken motion", "fn", "must satisfy 0 < fn < fn_max");
+  OvertakenMotion out;
+  out.start = overtaken_orbit(model, fn, course, steepness, settings.mesh, &out.start_method);
+  const double u0 = fn * std::sqrt(ship::kGravity * model.length());
+  const double encounter = model.wavelength() / (model.celerity() - u0 * std::cos(course));
   cont::OrbitSettings os;
   os.arclength.parameter_max = fn_max;
   os.arclength.direction = +1;

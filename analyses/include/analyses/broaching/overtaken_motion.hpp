@@ -31,6 +31,13 @@ struct OvertakenMotion {
   cont::OrbitBranch family;   // continued in Fn (increasing, towards the threshold)
 };
 
+/// The overtaken orbit alone at (fn, chi_c = course, steepness) on `mesh`, with its Floquet
+/// multipliers: the start of overtaken_motion (method: how it was found). Throws NumericalError
+/// if neither way finds it (e.g. the ship is captured: fn above the threshold).
+cont::PeriodicOrbit overtaken_orbit(const ship::FourDof& model, double fn, double course,
+                                    double steepness, const cont::CollocationMesh& mesh,
+                                    std::string* method = nullptr);
+
 /// The overtaken motion at (fn, chi_c = course, steepness), from the run started at the crest
 /// with the calm-water speed, continued in Fn up to fn_max. Throws NumericalError if the run
 /// does not settle on a rotation (e.g. it is captured: fn above the threshold).
