@@ -1,6 +1,7 @@
 // capsize broaching SHIP --lambda-over-l R --steepness S --heading-deg CHI [--json]
 //                   [--out DIR [--manifolds] [--max-time T]]
 // capsize broaching SHIP --lambda-over-l R --steepness A:B:D | --heading-deg A:B:D [--out DIR]
+//                   [--arclength]
 // capsize broaching SHIP --lambda-over-l A[:B] --steepness S --heading-deg A[:B] --worst-case
 //                   [--max-evaluations N] [--json] [--out DIR]
 // The broaching threshold of the surge-sway-yaw-roll model (ship::FourDof with the smooth
@@ -62,6 +63,9 @@ class BroachingCommand : public Command {
                    "With --out: the overtaken periodic motion from this Fn, continued in Fn to "
                    "the threshold, with its Floquet multipliers (overtaken_motion.csv)");
     model_flags_.add_to(app);
+    app.add_flag("--arclength", arclength_,
+                 "With a --steepness range A:B:D: the threshold curve in (H/lambda, Fn) by "
+                 "pseudo-arclength (threshold_curve.csv), its Fn located at the range's values");
     app.add_flag("--worst-case", worst_case_,
                  "The course and wavelength (ranges A:B) with the lowest threshold (NLopt)");
     app.add_option("--max-evaluations", max_evaluations_,
@@ -75,6 +79,8 @@ class BroachingCommand : public Command {
       throw cont::InputError("--max-evaluations", max_evaluations_, "only with --worst-case");
     if (heading_deg_.find(':') != std::string::npos || steepness_.find(':') != std::string::npos)
       return run_line(invocation);
+    if (arclength_)
+      throw cont::InputError("--arclength", "", "needs a range of --steepness (A:B:D)");
     analyses::Stopwatch clock;
     const double lambda_over_l = positive_number(lambda_over_l_, "--lambda-over-l");
     const double steepness = analyses::parse_number(steepness_, "--steepness");
@@ -283,6 +289,8 @@ class BroachingCommand : public Command {
     if (headings.size() > 1 && steepness.size() > 1)
       throw cont::InputError("--steepness", steepness_,
                              "a range only with one --heading-deg (one line of conditions)");
+    if (arclength_ && headings.size() > 1)
+      throw cont::InputError("--arclength", "", "traces the curve in the steepness, not heading");
     for (double h : headings.values)
       if (!(std::abs(h) < 90.0))
         throw cont::InputError("--heading-deg", heading_deg_,
@@ -303,8 +311,33 @@ class BroachingCommand : public Command {
     std::vector<double> courses;
     for (double h : headings.values) courses.push_back(h * kDeg);
     std::size_t failures = 0;
-    const auto line =
-        analyses::broaching_threshold_line(model, courses, steepness.values, &failures);
+    std::vector<analyses::BroachingThreshold> line;
+    std::optional<analyses::BroachingThresholdCurve> curve;
+    if (arclength_) {
+      if (steepness.size() < 2)
+        throw cont::InputError("--arclength", "", "needs a range of --steepness");
+      // Pseudo-arclength from the first steepness to the last; the range's values are located.
+      const std::vector<double> at(steepness.values.begin() + 1, steepness.values.end());
+      curve = analyses::broaching_threshold_curve(model, courses.front(), steepness.values.front(),
+                                                  steepness.values.back(), at);
+      line.push_back(curve->start);
+      if (!curve->start.bvp)
+        invocation.err << "capsize: warning: the curve starts from a connecting orbit "
+                       << curve->start.bvp_bracket_distance
+                       << " in Fn from its certifying bracket (" << curve->start.bvp_failure
+                       << ")\n";
+      for (std::size_t k = 0; k < curve->located_fn.size(); ++k) {
+        analyses::BroachingThreshold t;
+        t.course = courses.front();
+        t.steepness = curve->located_steepness[k];
+        t.fn_cr = curve->located_fn[k];
+        t.bvp = true;
+        line.push_back(t);
+      }
+      failures = steepness.size() - line.size();
+    } else {
+      line = analyses::broaching_threshold_line(model, courses, steepness.values, &failures);
+    }
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& t : line)
       rows.push_back(
@@ -321,6 +354,8 @@ class BroachingCommand : public Command {
         {"line", rows},
         {"first_bracket", {line.front().bracket_lo, line.front().bracket_hi}},
         {"failures", failures},
+        {"method", curve ? "pseudo-arclength in (steepness, Fn)" : "natural continuation"},
+        {"curve_stop", curve ? nlohmann::json(curve->stop_reason) : nlohmann::json()},
         {"seconds", clock.seconds()}};
     if (out) {
       analyses::CsvWriter csv(out->file("threshold_line.csv"),
@@ -330,10 +365,20 @@ class BroachingCommand : public Command {
         csv.end_row();
       }
       csv.close();
+      nlohmann::json files = {"metadata.json", "threshold_line.csv"};
+      if (curve) {
+        analyses::CsvWriter traced(out->file("threshold_curve.csv"), {"steepness", "fn_cr"});
+        for (std::size_t k = 0; k < curve->steepness.size(); ++k) {
+          traced << curve->steepness[k] << curve->fn_cr[k];
+          traced.end_row();
+        }
+        traced.close();
+        files.push_back("threshold_curve.csv");
+      }
       nlohmann::json meta = analyses::run_metadata("broaching", invocation.arguments);
       meta["inputs"] = inputs;
       meta["results"] = results;
-      meta["outputs"] = {"metadata.json", "threshold_line.csv"};
+      meta["outputs"] = files;
       analyses::write_json(out->file("metadata.json"), meta);
       out->commit();
     }
@@ -430,7 +475,7 @@ class BroachingCommand : public Command {
 
   std::string ship_, lambda_over_l_, steepness_, heading_deg_, max_time_, max_evaluations_,
       overtaken_fn_;
-  bool manifolds_ = false, worst_case_ = false;
+  bool manifolds_ = false, worst_case_ = false, arclength_ = false;
   FourDofModelFlags model_flags_;
   OutputOptions output_;
 };

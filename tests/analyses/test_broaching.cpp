@@ -440,3 +440,30 @@ TEST(Broaching, BifurcationDiagramInTheSteepness) {
             << " orbits, largest roll at a wave passage " << largest / kDeg << " deg\n";
   EXPECT_GT(largest, 1e-3);
 }
+
+// The threshold curve in (H/lambda, Fn) at chi_c = 0 by pseudo-arclength, from 1/9.2 down to
+// 0.07: located at three steepnesses it equals the thresholds computed there directly (bracket
+// and BVP), and Fn_cr rises as the waves get smaller.
+TEST(Broaching, ThresholdCurveInTheSteepness) {
+  const FourDof& model = *seed002().coupled;
+  const std::vector<double> at{0.1, 0.09, 0.08};
+  const analyses::BroachingThresholdCurve curve =
+      analyses::broaching_threshold_curve(model, 0.0, kSteepness, 0.07, at);
+  std::cout.precision(10);
+  std::cout << "[ Broaching ] threshold curve at chi_c 0: " << curve.steepness.size()
+            << " points to H/lambda " << curve.steepness.back() << " (" << curve.stop_reason
+            << ")\n";
+  EXPECT_FALSE(curve.failed) << curve.stop_reason;
+  ASSERT_EQ(curve.located_steepness.size(), at.size());
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const analyses::BroachingThreshold direct = analyses::broaching_threshold(model, 0.0, at[k]);
+    std::cout << "[ Broaching ]   H/lambda " << curve.located_steepness[k] << ": curve Fn "
+              << curve.located_fn[k] << ", direct " << direct.fn_cr << " (bracket ["
+              << direct.bracket_lo << ", " << direct.bracket_hi << "])\n";
+    EXPECT_NEAR(curve.located_steepness[k], at[k], 1e-10);
+    EXPECT_NEAR(curve.located_fn[k], direct.fn_cr, 1e-6);
+  }
+  for (std::size_t i = 1; i < curve.steepness.size(); ++i)
+    EXPECT_GT(curve.fn_cr[i], curve.fn_cr[i - 1] - 1e-9);  // smaller waves, higher threshold
+  EXPECT_NEAR(curve.steepness.back(), 0.07, 1e-9);
+}

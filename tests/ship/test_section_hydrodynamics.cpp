@@ -112,6 +112,15 @@ ship::SectionHydrodynamics at_infinity(const ship::SectionContour& c) {
   return ship::frank_close_fit(c, std::numeric_limits<double>::infinity());
 }
 
+// The Lewis section's contour as close-fit offsets, n segments, keel and waterline exact.
+ship::SectionContour lewis_contour(const ship::LewisSection& lewis, int n) {
+  std::vector<double> y, depth;
+  lewis.contour(n + 1, y, depth);
+  ship::SectionContour c;
+  for (int k = 0; k <= n; ++k) c.emplace_back(k == 0 ? 0.0 : y[k], k == n ? 0.0 : -depth[k]);
+  return c;
+}
+
 TEST(FrankCloseFit, SemicircleInfiniteFrequencyHeaveConvergesToHalfTheCircle) {
   // omega -> inf: psi = 0 on the free surface, and the semicircle's heave added mass is half
   // that of the circle in infinite fluid, rho pi R^2 / 2 (the heave potential -R^2 z / r^2 of
@@ -145,11 +154,7 @@ TEST(FrankCloseFit, LewisFormInfiniteFrequencyHeaveMatchesTheConformalMap) {
     const ship::LewisSection lewis = ship::lewis_section(b, d, sigma);
     std::vector<double> a;
     for (int n : {16, 32}) {
-      std::vector<double> y, depth;
-      lewis.contour(n + 1, y, depth);
-      ship::SectionContour c;
-      for (int k = 0; k <= n; ++k) c.emplace_back(k == 0 ? 0.0 : y[k], k == n ? 0.0 : -depth[k]);
-      a.push_back(at_infinity(c).added_mass(1, 1));
+      a.push_back(at_infinity(lewis_contour(lewis, n)).added_mass(1, 1));
     }
     const double a1 = lewis.a1, a3 = lewis.a3;
     const double cv = ((1 + a1) * (1 + a1) + 3 * a3 * a3) / ((1 + a1 + a3) * (1 + a1 + a3));
@@ -171,11 +176,7 @@ TEST(FrankCloseFit, LewisFormZeroFrequencySwayMatchesTheConformalMap) {
     const ship::LewisSection lewis = ship::lewis_section(b, d, sigma);
     std::vector<double> a;
     for (int n : {16, 32}) {
-      std::vector<double> y, depth;
-      lewis.contour(n + 1, y, depth);
-      ship::SectionContour c;
-      for (int k = 0; k <= n; ++k) c.emplace_back(k == 0 ? 0.0 : y[k], k == n ? 0.0 : -depth[k]);
-      a.push_back(ship::frank_close_fit(c, 0.003).added_mass(0, 0));
+      a.push_back(ship::frank_close_fit(lewis_contour(lewis, n), 0.003).added_mass(0, 0));
     }
     const double exact = lewis.sway_added_mass(1025.0);
     const double extrapolated = 2.0 * a[1] - a[0];

@@ -281,6 +281,8 @@ BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& 
     out.bvp = true;
   } else {
     out.fn_cr = 0.5 * (out.bracket_lo + out.bracket_hi);
+    out.orbit = best;  // kept (bvp = false): e.g. to continue it further
+    out.truncation_time = best.T;
     out.bvp_failure = "the continued connecting orbit's Fn " + std::to_string(q) +
                       " lies farther than " + std::to_string(settings.bvp_tolerance) +
                       " from the bracket of the manifold's fates";
@@ -400,6 +402,52 @@ std::vector<BroachingThreshold> broaching_threshold_line(const FourDof& model,
     }
     out.push_back(std::move(t));
   }
+  return out;
+}
+
+BroachingThresholdCurve broaching_threshold_curve(const FourDof& model, double course,
+                                                  double steepness_from, double steepness_to,
+                                                  std::span<const double> at,
+                                                  const BroachingSettings& settings) {
+  check_case(course, steepness_from);
+  check_case(course, steepness_to);
+  if (steepness_from == steepness_to)
+    throw cont::InputError(kAlgorithm, "steepness", "the curve needs two different ends");
+  BroachingThresholdCurve out;
+  out.start = broaching_threshold(model, course, steepness_from, settings);
+  // A continued orbit farther than bvp_tolerance from its bracket is still a connecting orbit
+  // (its truncation error is larger): the curve starts from it, and says so (start.bvp false).
+  if (out.start.orbit.values.size() == 0)
+    throw cont::NumericalError(kAlgorithm,
+                               "no connecting orbit to continue: " + out.start.bvp_failure);
+  cont::ConnectionCurveSettings cs;
+  cs.arclength.parameter_min = std::min(steepness_from, steepness_to);
+  cs.arclength.parameter_max = std::max(steepness_from, steepness_to);
+  cs.arclength.direction = steepness_to > steepness_from ? +1 : -1;
+  cs.arclength.initial_step = 1e-3;
+  cs.arclength.max_step = 0.05;
+  cs.arclength.max_points = 400;
+  // The target's leading stable rate is the weakly damped roll's (about 0.003 1/s for the A-2),
+  // which no practical T resolves; the guard of continue_connection is off and the curve's
+  // accuracy is that of the start's BVP against its bracket (tested against direct thresholds).
+  cs.min_rate_times_T = 0.0;
+  for (double s : at)
+    cs.events.push_back(
+        {"steepness " + std::to_string(s),
+         [s](const cont::ConnectingOrbit& o) { return o.parameters[FourDof::kSteepness] - s; },
+         false});
+  const cont::ConnectionCurve curve =
+      cont::continue_connection(model, out.start.orbit, FourDof::kSteepness, FourDof::kFn, cs);
+  for (const cont::ConnectingOrbit& o : curve.orbits) {
+    out.steepness.push_back(o.parameters[FourDof::kSteepness]);
+    out.fn_cr.push_back(o.parameters[FourDof::kFn]);
+  }
+  for (std::size_t e : curve.events) {
+    out.located_steepness.push_back(curve.orbits[e].parameters[FourDof::kSteepness]);
+    out.located_fn.push_back(curve.orbits[e].parameters[FourDof::kFn]);
+  }
+  out.stop_reason = curve.stop_reason;
+  out.failed = curve.failed;
   return out;
 }
 

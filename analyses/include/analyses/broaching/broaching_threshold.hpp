@@ -69,7 +69,9 @@ struct BroachingThreshold {
   double bvp_bracket_distance = 0.0;             // of the BVP's Fn from the bracket (0: inside)
   double fn_existence = 0.0, fn_celerity = 0.0;  // the search range (surf_riding_range)
   double course = 0.0, steepness = 0.0, lambda_over_l = 0.0;
-  cont::ConnectingOrbit orbit;  // state as FourDof, time in s
+  /// The connecting orbit (state as FourDof, time in s); after a certification that failed
+  /// (bvp false) the continued orbit that missed the bracket, else empty when bvp is false.
+  cont::ConnectingOrbit orbit;
 };
 
 /// The distance scales of the state (xi_G/lambda, u, v, chi, r, phi, p[, delta]): 1, c, c, 1 rad,
@@ -101,6 +103,25 @@ std::vector<BroachingThreshold> broaching_threshold_line(const ship::FourDof& mo
                                                          std::span<const double> steepness,
                                                          std::size_t* failures = nullptr,
                                                          const BroachingSettings& settings = {});
+
+/// The threshold curve in (H/lambda, Fn) at one course by pseudo-arclength: the connecting orbit
+/// of broaching_threshold at (course, steepness_from) continued with the steepness and Fn both
+/// free (cont::continue_connection) towards steepness_to, through folds in either. `at` lists
+/// steepnesses where the curve's Fn is located exactly (events). The orbit's truncation time
+/// stays that of the start (no check of it against the roll mode's slow decay: see the .cpp).
+struct BroachingThresholdCurve {
+  /// At steepness_from. start.bvp false: its continued orbit lay farther than bvp_tolerance from
+  /// the certifying bracket (start.bvp_bracket_distance), and the curve carries that error.
+  BroachingThreshold start;
+  std::vector<double> steepness, fn_cr;               // the traced points, in order
+  std::vector<double> located_steepness, located_fn;  // at the requested `at` values
+  std::string stop_reason;
+  bool failed = false;
+};
+BroachingThresholdCurve broaching_threshold_curve(const ship::FourDof& model, double course,
+                                                  double steepness_from, double steepness_to,
+                                                  std::span<const double> at = {},
+                                                  const BroachingSettings& settings = {});
 
 /// The overtaken branch of the crest saddle's unstable manifold at p, grown to its final fate:
 /// capsize, broached, captured at the trough-side equilibrium (if stable), the periodic
