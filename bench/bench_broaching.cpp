@@ -43,6 +43,7 @@ std::vector<double> grid(double first, double last, int count) {
 }
 
 void BM_BroachingThresholdSingleCondition(benchmark::State& state) {
+  seiner();  // the model (its hull tables) is built outside the timed loop
   for (auto _ : state) {
     const auto t = analyses::broaching_threshold(seiner(), -10.0 * kDeg, kSteepness);
     benchmark::DoNotOptimize(t.fn_cr);

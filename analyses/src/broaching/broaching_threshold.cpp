@@ -231,7 +231,7 @@ BroachingThreshold bracket_then_bvp(const FourDof& model, double course, double 
 }
 
 // Certifies a continued connecting orbit at its course: the bracket of the manifold's fates in
-// a window around its Fn (1e-4 wide, widened tenfold until the ends differ), refined to the
+// a window around its Fn (+-1e-5, widened tenfold until the ends differ), refined to the
 // bracket tolerance; the orbit's Fn must lie in it (with the slack of the BVP check).
 BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& orbit,
                              const BroachingSettings& settings, int manifolds_before) {
@@ -241,7 +241,7 @@ BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& 
   BroachingThreshold out = case_header(model, c, course, steepness);
   out.manifolds = manifolds_before;
   const double fn = orbit.parameters[FourDof::kFn];
-  for (double w = 1e-4;; w *= 10.0) {
+  for (double w = 1e-5;; w *= 10.0) {
     const double lo = std::max(c.lo, fn - w), hi = std::min(c.hi, fn + w);
     try {
       const cont::ConnectionBracket b =
@@ -254,14 +254,15 @@ BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& 
     }
   }
   // The continued orbit keeps the truncation time of the symmetric one, which off the
-  // symmetry plane leaves the weakly damped roll mode at its end: lengthened (twice, doubling
-  // T) while that brings its Fn closer to the bracket.
+  // symmetry plane leaves the weakly damped roll mode at its end: where its Fn misses the
+  // bracket by more than bvp_tolerance it is lengthened (twice, doubling T) while that brings
+  // it closer (each lengthening costs a BVP on a twice longer interval).
   const auto distance = [&](double q) {
     return std::max({0.0, out.bracket_lo - q, q - out.bracket_hi});
   };
   cont::ConnectingOrbit best = orbit;
   cont::ConnectionSettings bvp = c.bvp;
-  for (int i = 0; i < 2 && distance(best.parameters[FourDof::kFn]) > 0.0; ++i) {
+  for (int i = 0; i < 2 && distance(best.parameters[FourDof::kFn]) > settings.bvp_tolerance; ++i) {
     try {
       cont::ConnectingOrbit longer =
           cont::lengthen_connection(model, best, 2.0 * best.T, FourDof::kFn, bvp);
