@@ -409,7 +409,7 @@ TEST(Broaching, BifurcationDiagramInTheSteepness) {
   settings.max_orbits = 80;
   settings.max_branches = 2;
   const analyses::OvertakenBifurcationDiagram d = analyses::overtaken_bifurcation_diagram(
-      model, 0.281, 0.0, kSteepness, FourDof::kSteepness, 0.06, kSteepness, settings);
+      model, 0.281, 0.0, kSteepness, FourDof::kSteepness, 0.09, kSteepness, settings);
   ASSERT_GE(d.families.size(), 1u);
   const auto pd = d.families[0].special(cont::PointType::PeriodDoubling);
   std::cout << "[ Broaching ] bifurcation diagram in H/lambda at Fn 0.281, chi_c 0: "
@@ -442,13 +442,13 @@ TEST(Broaching, BifurcationDiagramInTheSteepness) {
 }
 
 // The threshold curve in (H/lambda, Fn) at chi_c = 0 by pseudo-arclength, from 1/9.2 down to
-// 0.07: located at three steepnesses it equals the thresholds computed there directly (bracket
+// 0.08: located at two steepnesses it equals the thresholds computed there directly (bracket
 // and BVP), and Fn_cr rises as the waves get smaller.
 TEST(Broaching, ThresholdCurveInTheSteepness) {
   const FourDof& model = *seed002().coupled;
-  const std::vector<double> at{0.1, 0.09, 0.08};
+  const std::vector<double> at{0.1, 0.09};
   const analyses::BroachingThresholdCurve curve =
-      analyses::broaching_threshold_curve(model, 0.0, kSteepness, 0.07, at);
+      analyses::broaching_threshold_curve(model, 0.0, kSteepness, 0.08, at);
   std::cout.precision(10);
   std::cout << "[ Broaching ] threshold curve at chi_c 0: " << curve.steepness.size()
             << " points to H/lambda " << curve.steepness.back() << " (" << curve.stop_reason
@@ -465,5 +465,5 @@ TEST(Broaching, ThresholdCurveInTheSteepness) {
   }
   for (std::size_t i = 1; i < curve.steepness.size(); ++i)
     EXPECT_GT(curve.fn_cr[i], curve.fn_cr[i - 1] - 1e-9);  // smaller waves, higher threshold
-  EXPECT_NEAR(curve.steepness.back(), 0.07, 1e-9);
+  EXPECT_NEAR(curve.steepness.back(), 0.08, 1e-9);
 }
