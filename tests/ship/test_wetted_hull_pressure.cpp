@@ -111,9 +111,9 @@ TEST(WettedHullPressure, RegularWaveAgainstTheCurvedCut) {
           const double worst = *std::max_element(err.begin(), err.end());
           std::printf(
               "[ figures ]   chi %4.0f lambda/L %.1f H/lambda %.3f (k B sin chi = %.2f): %.1e %.1e "
-              "%.1e %.1e %.1e %.1e\n",
-              heading, lambda_over_l, steepness, kb, err[0], err[1], err[2], err[3], err[4],
-              err[5]);
+              "%.1e %.1e %.1e %.1e; Z / (k B sin chi)^2 = %.3f\n",
+              heading, lambda_over_l, steepness, kb, err[0], err[1], err[2], err[3], err[4], err[5],
+              kb > 0 ? err[2] / (kb * kb) : 0.0);
           // Bound: the sagitta over the beam, (k B sin chi)^2 / 8 of the wave force, plus the
           // heel/trim coupling of the line's transverse slope (k zeta_a) and the interpolation
           // (1e-4): not fitted to the figures.
@@ -128,7 +128,7 @@ TEST(WettedHullPressure, RegularWaveAgainstTheCurvedCut) {
   }
 }
 
-// The interpolation of the wave pressure gradient alone: the default 6 x 5 samples against 10 x 10
+// The interpolation of the wave pressure gradient alone: the default 6 x 4 samples against 10 x 10
 // (same straight cut).
 TEST(WettedHullPressure, InterpolationErrorIsSmall) {
   ship::WettedHullPressureOptions fine;
@@ -151,7 +151,7 @@ TEST(WettedHullPressure, InterpolationErrorIsSmall) {
       }
   }
   std::printf(
-      "[ figures ] a2-purse-seiner, H/lambda 1/10, lambda/L 0.5-1.5: 6x5 vs 10x10 samples: max "
+      "[ figures ] a2-purse-seiner, H/lambda 1/10, lambda/L 0.5-1.5: 6x4 vs 10x10 samples: max "
       "%.1e of rho g zeta_a B L\n",
       worst);
   EXPECT_LT(worst, 1e-4);

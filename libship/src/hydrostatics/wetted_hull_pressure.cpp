@@ -50,6 +50,27 @@ WettedHullPressure::WettedHullPressure(const HullIntegrator& hull, const Loading
     edge_w_.push_back(gauss.weights[q]);
   }
   const std::size_t nm = static_cast<std::size_t>(moments_);
+  // The sample box: common to all sections, so that the transverse and vertical factors of the
+  // wave pressure are computed once per call.
+  double ymin = 0.0, ymax = 0.0, zmin = 0.0, zmax = 0.0;
+  bool first = true;
+  for (const HullIntegrator::Station& hs : hull.stations())
+    for (const SectionPoint& v : hs.polygon) {
+      const double z = g.kg - v.h;
+      if (first) {
+        ymin = ymax = v.y;
+        zmin = zmax = z;
+        first = false;
+      }
+      ymin = std::min(ymin, v.y);
+      ymax = std::max(ymax, v.y);
+      zmin = std::min(zmin, z);
+      zmax = std::max(zmax, z);
+    }
+  box_yc_ = 0.5 * (ymin + ymax);
+  box_zc_ = 0.5 * (zmin + zmax);
+  box_hy_ = std::max(0.5 * (ymax - ymin), 1e-9);
+  box_hz_ = std::max(0.5 * (zmax - zmin), 1e-9);
   for (const HullIntegrator::Station& hs : hull.stations()) {
     Station st;
     st.xb = hs.x - g.lcg;
@@ -59,20 +80,17 @@ WettedHullPressure::WettedHullPressure(const HullIntegrator& hull, const Loading
     std::vector<SectionPoint> p = hs.polygon;
     if (p.size() > 1 && p.front().y == p.back().y && p.front().h == p.back().h) p.pop_back();
     if (p.size() < 3) continue;
+    if (p.size() > kMaxVertices)
+      throw std::invalid_argument("WettedHullPressure: a section polygon has too many vertices");
     std::reverse(p.begin(), p.end());
-    double ymin = p[0].y, ymax = p[0].y, zmin = g.kg - p[0].h, zmax = zmin;
     for (const SectionPoint& v : p) {
       st.y.push_back(v.y);
       st.z.push_back(g.kg - v.h);
-      ymin = std::min(ymin, v.y);
-      ymax = std::max(ymax, v.y);
-      zmin = std::min(zmin, g.kg - v.h);
-      zmax = std::max(zmax, g.kg - v.h);
     }
-    st.yc = 0.5 * (ymin + ymax);
-    st.zc = 0.5 * (zmin + zmax);
-    st.hy = std::max(0.5 * (ymax - ymin), 1e-9);
-    st.hz = std::max(0.5 * (zmax - zmin), 1e-9);
+    st.yc = box_yc_;
+    st.zc = box_zc_;
+    st.hy = box_hy_;
+    st.hz = box_hz_;
     const std::size_t n = st.y.size();
     for (std::size_t i = 0; i < n; ++i) {
       st.sy.push_back((st.y[i] - st.yc) / st.hy);

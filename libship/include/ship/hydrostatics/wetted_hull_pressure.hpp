@@ -22,10 +22,15 @@
 //    two partial edges and the cut in S. Buoyancy -rho g V e_z through the centroid is exact
 //    (area and first moments);
 //  * the wave part of -grad p, a smooth function of the point, is interpolated by a tensor
-//    polynomial on Chebyshev nodes of the section's box (samples_y x samples_z evaluations, fixed
-//    in the body and independent of the wet shape) and integrated exactly against the moments.
-// Cost per call: a few sin/cos per station for the line, samples_y x samples_z exp per station
-// with wet points (none for the dry ones, none in calm water), and O(edges cut) polynomial work.
+//    polynomial on Chebyshev nodes of a box common to all sections (samples_y x samples_z
+//    evaluations per section, fixed in the body and independent of the wet shape) and integrated
+//    exactly against the moments.
+// Cost per call: a few sin/cos per station for the line (Newton warm-started from the previous
+// station), samples_y x samples_z exp per wet station (none for dry ones, none in calm water),
+// O(edges cut) polynomial work. Accuracy against the reference (tests): calm water to rounding;
+// head/following seas ~1e-9 of rho g zeta_a B L; oblique and beam seas dominated by the straight
+// cut, the heave force off by ~0.02 (k B sin chi)^2 rho g zeta_a B L (4e-2 for the A-2 in beam
+// seas of lambda = L), independent of H; the interpolation adds < 1e-4.
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -44,7 +49,7 @@ namespace ship {
 
 struct WettedHullPressureOptions {
   int samples_y = 6;  // Chebyshev nodes across each section (polynomial degree samples_y - 1)
-  int samples_z = 5;  // and in depth; both at most kMaxSamples
+  int samples_z = 4;  // and in depth; both at most kMaxSamples
   static constexpr int kMaxSamples = 10;
 };
 
@@ -72,6 +77,7 @@ class WettedHullPressure {
   const WettedHullPressureOptions& options() const { return options_; }
 
  private:
+  static constexpr std::size_t kMaxVertices = 4096;  // per section polygon
   static constexpr int kMaxMoments =
       (WettedHullPressureOptions::kMaxSamples + 1) * (WettedHullPressureOptions::kMaxSamples + 1);
 
@@ -91,10 +97,16 @@ class WettedHullPressure {
   template <class S, class P, class Q>
   void add_edge(const Station& st, const P& py, const P& pz, const Q& qy, const Q& qz,
                 std::array<S, kMaxMoments>& m) const;
+  // Only the moments 1, s_y, s_z (calm water), in closed form.
+  template <class S, class P, class Q>
+  void add_edge_low(const Station& st, const P& py, const P& pz, const Q& qy, const Q& qz,
+                    std::array<S, kMaxMoments>& m) const;
 
   WettedHullPressureOptions options_;
   int ny_ = 0, nz_ = 0, moments_ = 0;  // moments (ny + 1) x (nz + 1), index i (nz + 1) + j
   double rho_g_ = 0.0, depth_scale_ = 1.0;
+  double box_yc_ = 0.0, box_zc_ = 0.0, box_hy_ = 1.0,
+         box_hz_ = 1.0;                    // the sample box, all sections
   std::vector<double> nodes_y_, nodes_z_;  // Chebyshev nodes in [-1, 1]
   Eigen::MatrixXd fit_y_, fit_z_;          // inverse Vandermonde matrices
   std::vector<double> edge_t_, edge_w_;    // Gauss-Legendre on [0, 1] along the edges
@@ -138,6 +150,16 @@ void WettedHullPressure::add_edge(const Station& st, const P& py, const P& pz, c
         m[static_cast<std::size_t>(i * (nz_ + 1) + j)] += a * powz[static_cast<std::size_t>(j)];
     }
   }
+}
+
+template <class S, class P, class Q>
+void WettedHullPressure::add_edge_low(const Station& st, const P& py, const P& pz, const Q& qy,
+                                      const Q& qz, std::array<S, kMaxMoments>& m) const {
+  const S dy = S(qy - py), dz = S(qz - pz);
+  const S jdz = dz * (st.hy * st.hz);
+  m[0] += jdz * (py + 0.5 * dy);  // oint y dz
+  m[static_cast<std::size_t>(nz_ + 1)] += jdz * ((py * py + py * qy + qy * qy) * (1.0 / 6));
+  m[1] += jdz * (py * pz + 0.5 * (py * dz + pz * dy) + dy * dz * (1.0 / 3));  // oint y z dz
 }
 
 template <class S>
@@ -189,11 +211,35 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
   S vol(zero), bx(zero), by(zero), bz(zero);   // buoyancy: int {1, x, y, z} dV
   S sa(zero), xa(zero), ya(zero), za(zero);    // int {1, x, y, z} A dV
   S sb(zero), xb_b(zero), yb(zero), zb(zero);  // int {1, x, y, z} B dV
-  std::array<S, kMaxMoments> ms;               // moments of the S-typed edges
+  std::array<S, kMaxMoments> ms, mt;           // moments of the S-typed edges
   std::array<double, kMaxMoments> md;          // of the fixed hull edges
   std::array<S, kMax * kMax> fa, fb, tmp;      // samples, then coefficients
-  std::array<S, kMax> cyc, cys, czc, czs;      // e^{i k xi} factors
   const std::size_t nm = static_cast<std::size_t>(moments_);
+  bool have_previous = false;
+  double previous_z = 0.0;
+  std::array<bool, kMaxVertices> wet;
+
+  // The sample grid (y_i, z_j) of the common box: e^{i k (ay y + az z)} and e^{-k (r21 y + r22 z)}.
+  const std::size_t grid = static_cast<std::size_t>(ny_ * nz_);
+  std::array<S, kMax * kMax> grid_c, grid_s, grid_e;
+  const S ak = amplitude * k;
+  if (wave) {
+    for (int i = 0; i < ny_; ++i) {
+      const double yi = box_yc_ + box_hy_ * nodes_y_[static_cast<std::size_t>(i)];
+      const S phy = k * ay * yi;
+      const S cy = cos(phy), sy = sin(phy);
+      const S ey = fk ? S(exp(-k * r21 * yi)) : zero;
+      for (int j = 0; j < nz_; ++j) {
+        const double zj = box_zc_ + box_hz_ * nodes_z_[static_cast<std::size_t>(j)];
+        const S phz = k * az * zj;
+        const S cz = cos(phz), sz = sin(phz);
+        const std::size_t q = static_cast<std::size_t>(i * nz_ + j);
+        grid_c[q] = cy * cz - sy * sz;
+        grid_s[q] = sy * cz + cy * sz;
+        if (fk) grid_e[q] = ey * exp(-k * r22 * zj);
+      }
+    }
+  }
 
   for (const Station& sec : stations_) {
     const double xbv = sec.xb;
@@ -209,7 +255,8 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
     } else {
       // Newton in double for the centreline crossing D(0, z) = 0, then one step in S.
       const double zc0_v = heave_v + r20_v * xbv, xi0_v = scalar_value(xi0);
-      double z = std::abs(r22_v) > 0.05 ? -zc0_v / r22_v : sec.zc;
+      // Warm start from the previous section's crossing (the surface varies smoothly in x).
+      double z = have_previous ? previous_z : std::abs(r22_v) > 0.05 ? -zc0_v / r22_v : sec.zc;
       const double span = 4.0 * (sec.hy + sec.hz) + 4.0 * a_v;
       bool ok = false;
       for (int it = 0; it < 30; ++it) {
@@ -225,6 +272,8 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
           break;
         }
       }
+      have_previous = ok;
+      previous_z = z;
       const S ph = k * (xi0 + az * z);
       const S cph = cos(ph), sph = sin(ph);
       const S slope = amplitude * k * sph;
@@ -232,8 +281,10 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
       S ddz = r22 + slope * az;
       if (ok) {
         zr = z - d / ddz;  // value z (converged), derivative the implicit one
-        const S ph2 = k * (xi0 + az * zr);
-        const S c2 = cos(ph2), s2 = sin(ph2);
+        // sin, cos at zr = z + e, e ~ 0 in value: cos(ph + k az e) = cph - sph k az e exactly in
+        // value and first derivatives.
+        const S e = k * az * (zr - z);
+        const S c2 = cph - sph * e, s2 = sph + cph * e;
         const S slope2 = amplitude * k * s2;
         d0 = zc0 + r22 * zr - amplitude * c2;
         dy = r21 + slope2 * ay;
@@ -249,29 +300,51 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
                  zrv = scalar_value(zr);
     const std::size_t n = sec.y.size();
     // Wet flags of the vertices (values only).
-    auto depth_v = [&](std::size_t i) { return d0v + dyv * sec.y[i] + dzv * (sec.z[i] - zrv); };
+    const double c0 = d0v - dzv * zrv;
     std::size_t wet_count = 0, start = n;
     for (std::size_t i = 0; i < n; ++i) {
-      const bool w = depth_v(i) > 0.0;
-      wet_count += w;
-      if (w && start == n && !(depth_v((i + n - 1) % n) > 0.0)) start = i;  // an entry vertex
+      wet[i] = c0 + dyv * sec.y[i] + dzv * sec.z[i] > 0.0;
+      wet_count += wet[i];
     }
+    auto succ = [n](std::size_t i) { return i + 1 == n ? 0 : i + 1; };
+    for (std::size_t i = 0; i < n && start == n; ++i)
+      if (wet[i] && !wet[i == 0 ? n - 1 : i - 1]) start = i;  // an entry vertex
     if (wet_count == 0) continue;
 
-    for (std::size_t q = 0; q < nm; ++q) {
-      ms[q] = zero;
-      md[q] = 0.0;
+    // Calm water needs the moments 1, s_y, s_z only (indices 0, 1 and nz + 1).
+    const std::size_t low[3] = {0, 1, static_cast<std::size_t>(nz_ + 1)};
+    if (wave) {
+      for (std::size_t q = 0; q < nm; ++q) {
+        ms[q] = zero;
+        md[q] = 0.0;
+      }
+    } else {
+      for (std::size_t q : low) {
+        ms[q] = zero;
+        md[q] = 0.0;
+      }
     }
+    auto edge = [&](const auto& py, const auto& pz, const auto& qy, const auto& qz) {
+      if (wave)
+        add_edge(sec, py, pz, qy, qz, ms);
+      else
+        add_edge_low(sec, py, pz, qy, qz, ms);
+    };
     bool s_edges = false;
     if (wet_count == n) {
-      for (std::size_t q = 0; q < nm; ++q) md[q] = sec.prefix[n * nm + q];
+      if (wave)
+        for (std::size_t q = 0; q < nm; ++q) md[q] = sec.prefix[n * nm + q];
+      else
+        for (std::size_t q : low) md[q] = sec.prefix[n * nm + q];
     } else {
       // Walk from the first entry vertex: chains of wet vertices [a, b], each entered from the
       // crossing on edge (a - 1, a) and left through the crossing on edge (b, b + 1); every exit
       // is joined along the line to the next entry (Sutherland-Hodgman order).
+      // The line as c0 + dy y + dz z, rounded as the wet flags (one side of zero each).
+      const S c0s = d0 - dz * zr;
       auto crossing = [&](std::size_t i, std::size_t j, S& cy, S& cz) {
-        const S li = d0 + dy * sec.y[i] + dz * (sec.z[i] - zr);
-        const S lj = d0 + dy * sec.y[j] + dz * (sec.z[j] - zr);
+        const S li = c0s + dy * sec.y[i] + dz * sec.z[i];
+        const S lj = c0s + dy * sec.y[j] + dz * sec.z[j];
         const S t = li / (li - lj);
         cy = sec.sy[i] + t * (sec.sy[j] - sec.sy[i]);
         cz = sec.sz[i] + t * (sec.sz[j] - sec.sz[i]);
@@ -279,24 +352,24 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
       auto add_range = [&](std::size_t a, std::size_t b) {  // edges a .. b-1 (cyclic), a != b
         const double* pb = &sec.prefix[b * nm];
         const double* pa = &sec.prefix[a * nm];
-        if (b >= a) {
-          for (std::size_t q = 0; q < nm; ++q) md[q] += pb[q] - pa[q];
-        } else {
-          const double* pn = &sec.prefix[n * nm];
-          for (std::size_t q = 0; q < nm; ++q) md[q] += pn[q] - pa[q] + pb[q];
-        }
+        const double* pn = &sec.prefix[n * nm];
+        auto add = [&](std::size_t q) { md[q] += b >= a ? pb[q] - pa[q] : pn[q] - pa[q] + pb[q]; };
+        if (wave)
+          for (std::size_t q = 0; q < nm; ++q) add(q);
+        else
+          for (std::size_t q : low) add(q);
       };
       S first_y(zero), first_z(zero), exit_y(zero), exit_z(zero);
       bool have_exit = false;
       std::size_t i = start;
       for (std::size_t visited = 0; visited < n;) {
         // i is an entry vertex: the crossing on the edge (i - 1, i).
-        const std::size_t prev = (i + n - 1) % n;
+        const std::size_t prev = i == 0 ? n - 1 : i - 1;
         S ey, ez;
         crossing(prev, i, ey, ez);
-        add_edge(sec, ey, ez, sec.sy[i], sec.sz[i], ms);
+        edge(ey, ez, sec.sy[i], sec.sz[i]);
         if (have_exit) {
-          add_edge(sec, exit_y, exit_z, ey, ez, ms);
+          edge(exit_y, exit_z, ey, ez);
         } else {
           first_y = ey;
           first_z = ez;
@@ -304,26 +377,26 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
         // Follow the wet chain.
         std::size_t b = i;
         std::size_t steps = 0;
-        while (depth_v((b + 1) % n) > 0.0 && steps < n) {
-          b = (b + 1) % n;
+        while (wet[succ(b)] && steps < n) {
+          b = succ(b);
           ++steps;
         }
         if (b != i) add_range(i, b);
-        const std::size_t next = (b + 1) % n;
+        const std::size_t next = succ(b);
         crossing(b, next, exit_y, exit_z);
-        add_edge(sec, sec.sy[b], sec.sz[b], exit_y, exit_z, ms);
+        edge(sec.sy[b], sec.sz[b], exit_y, exit_z);
         have_exit = true;
         visited += steps + 1;
         // Skip the dry vertices to the next entry.
         std::size_t j = next;
-        while (!(depth_v(j) > 0.0) && visited < n) {
-          j = (j + 1) % n;
+        while (!wet[j] && visited < n) {
+          j = succ(j);
           ++visited;
         }
         if (j == start || visited >= n) break;
         i = j;
       }
-      add_edge(sec, exit_y, exit_z, first_y, first_z, ms);
+      edge(exit_y, exit_z, first_y, first_z);
       s_edges = true;
     }
     auto moment = [&](int i, int j) -> S {
@@ -339,51 +412,40 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
       bz += w * (sec.zc * m00 + sec.hz * moment(0, 1));
     }
     if (!wave) continue;
+    for (std::size_t q = 0; q < nm; ++q) mt[q] = s_edges ? S(ms[q] + md[q]) : S(zero + md[q]);
+    auto mom = [&](int i, int j) -> const S& {
+      return mt[static_cast<std::size_t>(i * (nz_ + 1) + j)];
+    };
 
-    // Samples of the wave part of grad p = A (cos chi, -sin chi, 0) + B e_z on the grid.
-    const S dzdy = r21, dzdz = r22;
-    for (int i = 0; i < ny_; ++i) {
-      const double yi = sec.yc + sec.hy * nodes_y_[static_cast<std::size_t>(i)];
-      const S ph = k * (xi0 + ay * yi);
-      cyc[static_cast<std::size_t>(i)] = cos(ph);
-      cys[static_cast<std::size_t>(i)] = sin(ph);
-    }
-    for (int j = 0; j < nz_; ++j) {
-      const double zj = sec.zc + sec.hz * nodes_z_[static_cast<std::size_t>(j)];
-      const S ph = k * (az * zj);
-      czc[static_cast<std::size_t>(j)] = cos(ph);
-      czs[static_cast<std::size_t>(j)] = sin(ph);
-    }
-    const S ak = amplitude * k;
-    for (int i = 0; i < ny_; ++i) {
-      const double yi = sec.yc + sec.hy * nodes_y_[static_cast<std::size_t>(i)];
-      const S zi = zc0 + dzdy * yi;
-      for (int j = 0; j < nz_; ++j) {
-        const double zj = sec.zc + sec.hz * nodes_z_[static_cast<std::size_t>(j)];
-        const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-        const S c = cyc[a] * czc[b] - cys[a] * czs[b];  // cos(k xi)
-        const S s = cys[a] * czc[b] + cyc[a] * czs[b];  // sin(k xi)
-        const std::size_t q = static_cast<std::size_t>(i * nz_ + j);
-        if (fk) {
-          const S zeta = -amplitude * c;
-          const S decay = exp(-k * (zi + dzdz * zj + zeta));
-          fa[q] = rg * ak * s * decay * (1.0 - k * zeta);
-          fb[q] = -rg * k * zeta * decay;
-        } else {
-          fa[q] = rg * ak * s;
-          fb[q] = zero;
-        }
+    // Samples of the wave part of grad p = A (cos chi, -sin chi, 0) + B e_z on the grid (the
+    // box is common to all sections: the factors along y and z are computed once per call).
+    const S ph0 = k * xi0;
+    const S c0w = cos(ph0), s0w = sin(ph0);
+    const S e0 = fk ? S(exp(-k * zc0)) : zero;
+    for (std::size_t q = 0; q < grid; ++q) {
+      const S c = c0w * grid_c[q] - s0w * grid_s[q];  // cos(k xi)
+      const S s = s0w * grid_c[q] + c0w * grid_s[q];  // sin(k xi)
+      if (fk) {
+        const S zeta = -amplitude * c;
+        const S decay = e0 * grid_e[q] * exp(-k * zeta);  // e^{-k (Z + zeta)}
+        fa[q] = rg * ak * s * decay * (1.0 - k * zeta);
+        fb[q] = -rg * k * zeta * decay;
+      } else {
+        fa[q] = rg * ak * s;
+        fb[q] = zero;
       }
     }
     // Coefficients c = Vy^{-1} F Vz^{-T} and the integrals int {1, y, z} f dA.
     auto integrate = [&](std::array<S, kMax * kMax>& f, S& i0, S& iy, S& iz) {
-      for (int i = 0; i < ny_; ++i)
-        for (int j = 0; j < nz_; ++j) {
-          S acc(zero);
-          for (int l = 0; l < ny_; ++l)
-            acc += fit_y_(i, l) * f[static_cast<std::size_t>(l * nz_ + j)];
-          tmp[static_cast<std::size_t>(i * nz_ + j)] = acc;
+      for (int i = 0; i < ny_; ++i) {
+        S* row = &tmp[static_cast<std::size_t>(i * nz_)];
+        for (int j = 0; j < nz_; ++j) row[j] = zero;
+        for (int l = 0; l < ny_; ++l) {
+          const double a = fit_y_(i, l);
+          const S* src = &f[static_cast<std::size_t>(l * nz_)];
+          for (int j = 0; j < nz_; ++j) row[j] += a * src[j];
         }
+      }
       i0 = zero;
       S sy(zero), sz(zero);
       for (int i = 0; i < ny_; ++i)
@@ -391,9 +453,9 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
           S c(zero);
           for (int l = 0; l < nz_; ++l)
             c += fit_z_(j, l) * tmp[static_cast<std::size_t>(i * nz_ + l)];
-          i0 += c * moment(i, j);
-          sy += c * moment(i + 1, j);
-          sz += c * moment(i, j + 1);
+          i0 += c * mom(i, j);
+          sy += c * mom(i + 1, j);
+          sz += c * mom(i, j + 1);
         }
       iy = sec.yc * i0 + sec.hy * sy;
       iz = sec.zc * i0 + sec.hz * sz;
