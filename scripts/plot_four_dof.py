@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Main signals of a 4-DOF run (capsize simulate SHIP --model 4dof --out DIR).
+"""Main signals of a 4-DOF or 6-DOF run (capsize simulate SHIP --model 4dof|6dof --out DIR).
 
 Usage: plot_four_dof.py --csv timeseries.csv --meta metadata.json --png timeseries.png
 
 Five panels against time: position on the wave xi_G/lambda, surge speed u over the celerity c,
-heading chi with the autopilot course, roll phi, rudder delta (degrees); the outcome in the title.
+heading chi with the autopilot course, roll phi, rudder delta (degrees); for a 6-DOF run also
+heave z (depth of G) and trim theta. The outcome in the title.
 """
 import argparse
 import math
@@ -34,7 +35,10 @@ def main():
         ("phi [deg]", [x * deg for x in data["phi"]], 0.0),
         ("delta [deg]", [x * deg for x in data["delta"]], 0.0),
     ]
-    fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 9.0), dpi=120, sharex=True)
+    if "z" in data and "theta" in data:
+        panels.append(("z [m]", data["z"], None))
+        panels.append(("theta [deg]", [x * deg for x in data["theta"]], None))
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, 1.8 * len(panels)), dpi=120, sharex=True)
     for ax, (label, ys, ref) in zip(axes, panels):
         ax.plot(t, ys, lw=1.0)
         if ref is not None:

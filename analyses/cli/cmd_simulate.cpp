@@ -1,7 +1,7 @@
 // capsize simulate MODEL --t-end T [--t0 T0] [--dt DT] [--x0 V1,V2,...] [--set NAME=VALUE ...]
 //                  [--ship SHIP] [--size N] [--method bdf|adams] [--rtol R] [--atol A]
 //                  [--max-steps N] [--json] [--out DIR]
-// capsize simulate SHIP --model 4dof --fn F --heading-deg CHI --lambda-over-l R --steepness S
+// capsize simulate SHIP --model 4dof|6dof --fn F --heading-deg CHI --lambda-over-l R --steepness S
 //                  [--t-end T] [--dt DT] [--x0 V1,...] [--xi0 X] [--phi-max-deg A]
 //                  [--broaching-deg A] [--roll-damping A[,B]] [--restoring calm|wave] [--rtol R]
 //                  [--atol A] [--max-steps N] [--json] [--out DIR]
@@ -14,9 +14,12 @@
 // model (ship::FourDof, autopilot with the exact rudder clamp; analyses/simulation/
 // four_dof_run.hpp), classified as periodic, surf-riding, broaching or capsize; --out DIR holds
 // timeseries.csv, metadata.json and timeseries.png (main signals, if matplotlib is available).
+// --model 6dof runs ship::SixDof the same way (heave, pitch and radiation memory added; its
+// default start is at rest in heave and pitch on the calm-water attitude).
 #include <cctype>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -31,6 +34,7 @@
 #include "common.hpp"
 #include "cont/core/errors.hpp"
 #include "ship/definition/ship_file.hpp"
+#include "ship/models/six_dof.hpp"
 
 namespace capsize_cli {
 
@@ -42,7 +46,8 @@ class SimulateCommand : public Command {
     app.add_option("MODEL", model_,
                    "Built-in model (see `capsize models`), or the SHIP with --model 4dof")
         ->required();
-    app.add_option("--model", ship_model_, "4dof: the positional argument is a ship (see below)");
+    app.add_option("--model", ship_model_,
+                   "4dof or 6dof: the positional argument is a ship (see below)");
     app.add_option("--fn", fn_, "4dof: nominal Froude number of the propeller rate");
     app.add_option("--heading-deg", heading_deg_,
                    "4dof: autopilot course chi_c [deg], + starboard");
@@ -282,7 +287,9 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
   analyses::Stopwatch clock;
   std::string kind = ship_model_;
   for (char& c : kind) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (kind != "4dof") throw cont::InputError("--model", ship_model_, "expected 4dof");
+  if (kind != "4dof" && kind != "6dof")
+    throw cont::InputError("--model", ship_model_, "expected 4dof or 6dof");
+  const bool six_dof = kind == "6dof";
   for (const auto& [flag, value] : {std::pair<const char*, const std::string*>{"--ship", &ship_},
                                     {"--size", &size_},
                                     {"--t0", &t0_},
@@ -376,32 +383,47 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
                                                               2.0 * ship::kPi / period);
   }
   model_flags_.apply(steepness, options);
+  if (six_dof && options.restoring != ship::Restoring::CalmWater)
+    throw cont::InputError("--restoring", model_flags_.restoring,
+                           "not with --model 6dof (its restoring is integrated over the "
+                           "instantaneous wetted hull)");
   options.rudder_limit = ship::RudderLimit::Clamp;
-  const FourDof model = [&] {
-    try {
-      return FourDof(ship, options);
-    } catch (const cont::InputError& e) {
-      if (e.key() != "roll_damping") throw;
-      throw cont::InputError(e.source(), e.key(), e.reason() + ", or pass --roll-damping A[,B]");
+  // The 4-DOF model, or the 6-DOF model and the 4-DOF model inside it.
+  std::unique_ptr<FourDof> four;
+  std::unique_ptr<ship::SixDof> six;
+  try {
+    if (six_dof) {
+      ship::SixDofOptions six_options;
+      six_options.manoeuvring = options;
+      six = std::make_unique<ship::SixDof>(ship, six_options);
+    } else {
+      four = std::make_unique<FourDof>(ship, options);
     }
-  }();
+  } catch (const cont::InputError& e) {
+    if (e.key() != "roll_damping") throw;
+    throw cont::InputError(e.source(), e.key(), e.reason() + ", or pass --roll-damping A[,B]");
+  }
+  const FourDof& model = six ? six->manoeuvring() : *four;
+  const cont::VectorField& field = six ? static_cast<const cont::VectorField&>(*six) : *four;
   cont::Vec p = model.parameters().defaults();
   p[FourDof::kFn] = fn;
   p[FourDof::kCourse] = heading_deg * deg;
   p[FourDof::kSteepness] = steepness;
 
-  cont::Vec x0 = cont::Vec::Zero(model.dim());
+  cont::Vec x0 = cont::Vec::Zero(field.dim());
   if (!x0_.empty()) {
     std::vector<double> values;
     std::stringstream in(x0_);
     for (std::string token; std::getline(in, token, ',');)
       values.push_back(analyses::parse_number(token, "--x0"));
-    if (static_cast<int>(values.size()) != model.dim())
+    if (static_cast<int>(values.size()) != field.dim()) {
+      std::string names;
+      for (const std::string& n : field.state_names()) names += (names.empty() ? "" : ", ") + n;
       throw cont::InputError("--x0", x0_,
-                             "has " + std::to_string(values.size()) +
-                                 " values; the 4-DOF state has 8 (xi_over_lambda, u, v, chi, r, "
-                                 "phi, p, delta)");
-    x0 = Eigen::Map<const cont::Vec>(values.data(), model.dim());
+                             "has " + std::to_string(values.size()) + " values; the " + kind +
+                                 " state has " + std::to_string(field.dim()) + " (" + names + ")");
+    }
+    x0 = Eigen::Map<const cont::Vec>(values.data(), field.dim());
     if (!(x0[FourDof::kSurge] > 0.0))
       throw cont::InputError("--x0", x0_, "the surge speed u must be > 0 (ahead motion)");
     if (!(std::abs(x0[FourDof::kRoll]) < settings.capsize_roll))
@@ -410,9 +432,10 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     x0[FourDof::kPosition] = xi0.value_or(0.5);
     x0[FourDof::kSurge] = fn * std::sqrt(ship::kGravity * ship.length());
     x0[FourDof::kHeading] = p[FourDof::kCourse];
+    if (six) x0 = six->state_from(x0);  // heave and trim at their calm-water values
   }
   const double setup_s = clock.seconds();
-  const analyses::FourDofRun run = analyses::simulate_four_dof(model, p, x0, settings);
+  const analyses::FourDofRun run = analyses::simulate_four_dof(field, model, p, x0, settings);
   const double integration_s = clock.seconds() - setup_s;
   const analyses::TimeSeries& series = run.series;
 
@@ -422,7 +445,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     max_deviation = std::max(max_deviation, std::abs(x[FourDof::kHeading] - p[FourDof::kCourse]));
   }
   nlohmann::json inputs{{"ship", ship.name()},
-                        {"model", model.name()},
+                        {"model", field.name()},
                         {"fn", fn},
                         {"heading_deg", heading_deg},
                         {"lambda_over_l", lambda_over_l},
@@ -485,9 +508,9 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     print_json(invocation.out, result);
   } else {
     std::ostringstream os;
-    os << ship.name() << " 4dof, Fn " << number_text(fn) << ", chi_c " << number_text(heading_deg)
-       << " deg, lambda/L " << number_text(lambda_over_l) << ", H/lambda " << number_text(steepness)
-       << ": " << analyses::to_string(run.outcome);
+    os << ship.name() << " " << kind << ", Fn " << number_text(fn) << ", chi_c "
+       << number_text(heading_deg) << " deg, lambda/L " << number_text(lambda_over_l)
+       << ", H/lambda " << number_text(steepness) << ": " << analyses::to_string(run.outcome);
     if (run.capsize_time) os << " at t = " << number_text(*run.capsize_time) << " s";
     if (!run.capsize_time && run.broaching_time)
       os << " from t = " << number_text(*run.broaching_time) << " s";

@@ -341,3 +341,45 @@ TEST(CliSimulateFourDof, BadFlagsExitTwoWithoutOutput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--fn"), std::string::npos) << r.err;
 }
+
+// The 6-DOF model in the same run: heave and pitch added (state of 12 plus the memory states),
+// the heave following the wave; classified as the 4-DOF runs are.
+TEST(CliSimulateSixDof, WritesSeriesWithHeaveAndPitch) {
+  cli_test::TempDir dir("simulate-6dof");
+  const fs::path out = dir / "run";
+  const auto r = cli_test::run({"simulate", "a2-purse-seiner", "--model", "6dof", "--fn", "0.3",
+                                "--heading-deg", "-10", "--lambda-over-l", "1.5", "--steepness",
+                                "0.05", "--t-end", "60", "--dt", "0.5", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json meta = json::parse(cli_test::read_file(out / "metadata.json"));
+  const json& res = meta["results"];
+  EXPECT_EQ(meta["inputs"]["model"], "six-dof");
+  EXPECT_EQ(res["outcome"], "periodic");
+  std::string header;
+  const auto rows = parse_csv(cli_test::read_file(out / "timeseries.csv"), &header);
+  EXPECT_EQ(header.rfind("t,xi_over_lambda,u,v,chi,r,phi,p,delta,z,w,theta,q,s_heave_1", 0), 0u)
+      << header;
+  ASSERT_EQ(rows.size(), 121u);
+  // Heave about the calm draught: G's depth oscillates with the wave (amplitude H/2 = 1.29 m at
+  // lambda/L 1.5 for the 34.5 m A-2); less than the wave amplitude, more than a tenth of it.
+  double lo = 1e9, hi = -1e9;
+  for (const auto& row : rows)
+    if (row[0] > 20.0) lo = std::min(lo, row[9]), hi = std::max(hi, row[9]);
+  const double wave_amplitude = 0.5 * 0.05 * 1.5 * 34.5;
+  EXPECT_LT(0.5 * (hi - lo), wave_amplitude);
+  EXPECT_GT(0.5 * (hi - lo), 0.1 * wave_amplitude);
+  std::cout << "[ 6dof CLI ] A-2 Fn 0.3, chi_c -10 deg, H/lambda 0.05: " << res["outcome"]
+            << ", heave amplitude " << 0.5 * (hi - lo) << " m (wave " << wave_amplitude
+            << " m), max |phi| " << res["max_abs_roll_deg"] << " deg\n";
+  // A 4-DOF-sized --x0 is an error naming the flag and the 6-DOF state.
+  const auto bad = cli_test::run({"simulate", "a2-purse-seiner", "--model", "6dof", "--fn", "0.3",
+                                  "--heading-deg", "-10", "--lambda-over-l", "1.5", "--steepness",
+                                  "0.05", "--x0", "0,8,0,0,0,0,0,0"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--x0"), std::string::npos) << bad.err;
+  const auto wave = cli_test::run({"simulate", "a2-purse-seiner", "--model", "6dof", "--fn", "0.3",
+                                   "--heading-deg", "-10", "--lambda-over-l", "1.5", "--steepness",
+                                   "0.05", "--restoring", "wave"});
+  EXPECT_EQ(wave.exit_code, 2);
+  EXPECT_NE(wave.err.find("--restoring"), std::string::npos) << wave.err;
+}

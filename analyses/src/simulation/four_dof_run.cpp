@@ -25,7 +25,16 @@ std::string to_string(FourDofOutcome outcome) {
 
 FourDofRun simulate_four_dof(const ship::FourDof& model, const cont::Vec& p, const cont::Vec& x0,
                              const FourDofRunSettings& settings) {
+  return simulate_four_dof(model, model, p, x0, settings);
+}
+
+FourDofRun simulate_four_dof(const cont::VectorField& field, const ship::FourDof& model,
+                             const cont::Vec& p, const cont::Vec& x0,
+                             const FourDofRunSettings& settings) {
   using ship::FourDof;
+  if (field.dim() < 8 || x0.size() != field.dim())
+    throw cont::InputError("simulate_four_dof", "field",
+                           "needs FourDof's 8 states first and an initial state of its dimension");
   if (model.frozen_rudder() || model.options().rudder_limit != ship::RudderLimit::Clamp)
     throw cont::InputError("simulate_four_dof", "model",
                            "needs the autopilot variant with the exact rudder clamp");
@@ -55,10 +64,10 @@ FourDofRun simulate_four_dof(const ship::FourDof& model, const cont::Vec& p, con
 
   FourDofRun out;
   TimeSeries& series = out.series;
-  series.state_names = model.state_names();
+  series.state_names = field.state_names();
   series.t.push_back(0.0);
   series.x.push_back(x0);
-  const cont::Integrator integrator(model, p, settings.integrator);
+  const cont::Integrator integrator(field, p, settings.integrator);
   double t = 0.0;
   cont::Vec x = x0;
   std::size_t next = 1;  // next output time in grid

@@ -53,4 +53,11 @@ struct FourDofRun {
 FourDofRun simulate_four_dof(const ship::FourDof& model, const cont::Vec& p, const cont::Vec& x0,
                              const FourDofRunSettings& settings);
 
+/// The same run of a model that extends FourDof: `field`'s first eight states are FourDof's and
+/// `manoeuvring` is the FourDof whose autopilot it uses (e.g. ship::SixDof and its
+/// manoeuvring()).
+FourDofRun simulate_four_dof(const cont::VectorField& field, const ship::FourDof& manoeuvring,
+                             const cont::Vec& p, const cont::Vec& x0,
+                             const FourDofRunSettings& settings);
+
 }  // namespace analyses

@@ -153,6 +153,17 @@ struct FourDofOptions {
   double restoring_cut_tolerance = 1e-5;  // curved waterline cuts, relative to the hull depth
 };
 
+/// The right-hand sides of FourDof's momentum equations before division by the virtual inertia
+/// (N, N m; the terms listed above), for models that add degrees of freedom (SixDof).
+template <class S>
+struct FourDofForces {
+  S surge{0.0}, sway{0.0}, yaw{0.0};
+  S roll{0.0};            // all roll terms, roll_wave and roll_restoring included
+  S roll_wave{0.0};       // K_w, the linear Froude-Krylov roll moment
+  S roll_restoring{0.0};  // -W GZ
+  S rudder_rate{0.0};     // d delta / dt [rad/s] (autopilot variant)
+};
+
 class FourDof : public cont::AutoDiffVectorField<FourDof> {
  public:
   enum Index {
@@ -181,6 +192,12 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
   void evaluate(double t, const Eigen::Matrix<S, -1, 1>& x, const Eigen::Matrix<S, -1, 1>& p,
                 Eigen::Matrix<S, -1, 1>& f) const;
 
+  /// The generalized forces at state x (the first 8 components as FourDof's state are read) and
+  /// parameters p.
+  template <class S>
+  FourDofForces<S> generalized_forces(const Eigen::Matrix<S, -1, 1>& x,
+                                      const Eigen::Matrix<S, -1, 1>& p) const;
+
   /// The autopilot's rudder command -K_P (chi - chi_c) - K_D r [rad] before the limit; the
   /// clamp of RudderLimit::Clamp switches where |command| = max_rudder_angle().
   template <class S>
@@ -206,6 +223,7 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
   double rudder_depth() const { return z_r_; }                        // z_R below G [m]
   double rudder_x() const { return x_r_; }                            // x_R from G [m]
   double weight() const { return mass_ * kGravity; }                  // W [N]
+  double mass() const { return mass_; }                               // m [kg]
   const CalmWaterRightingLever& righting_lever() const { return gz_; }
   /// GZ [m] the model uses at heel phi [rad], xi_G / lambda, heading chi [rad], steepness H/lambda.
   double righting_lever(double phi, double xi_over_lambda, double chi, double steepness) const {
@@ -334,8 +352,8 @@ void FourDof::wave_particle_lift(const S& chi, const S& xi_g, const S& zeta, con
 }
 
 template <class S>
-void FourDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
-                       const Eigen::Matrix<S, -1, 1>& p, Eigen::Matrix<S, -1, 1>& f) const {
+FourDofForces<S> FourDof::generalized_forces(const Eigen::Matrix<S, -1, 1>& x,
+                                             const Eigen::Matrix<S, -1, 1>& p) const {
   using std::abs;
   using std::cos;
   using std::sin;
@@ -388,21 +406,36 @@ void FourDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
 
   const S damping = -(ixx_ + added_.roll) * (2.0 * roll_alpha_ * pr + roll_beta_ * pr * abs(pr));
 
-  f[kPosition] = (u * cos(chi) - v * sin(chi) - c_) / lambda_;
-  f[kSurge] = (thrust_(u, n) - resistance_(u) + x_w + x_lateral) / (mass_ + added_.surge);
-  f[kSway] = (-(mass_ + added_.surge) * u * r + y_h - normal_force * cd + y_w + y_lift) /
-             (mass_ + added_.sway);
-  f[kHeading] = r;
-  f[kYawRate] = (n_h - x_r_ * normal_force * cd + n_w + n_lift) / (izz_ + added_.yaw);
-  f[kRoll] = pr;
-  f[kRollRate] =
-      (k_h + z_r_ * normal_force * cd + k_w - z_h_ * y_lift + added_.surge * z_h_ * u * r -
-       mass_ * kGravity * restoring_lever(phi, x[kPosition], chi, S(p[kSteepness])) + damping) /
-      (ixx_ + added_.roll);
-  if (!frozen_) {
-    const S command = rudder_command(chi, r, S(p[kCourse]));
-    f[kRudder] = (limited(command) - delta) / autopilot_.time_constant;
-  }
+  FourDofForces<S> out;
+  out.surge = thrust_(u, n) - resistance_(u) + x_w + x_lateral;
+  out.sway = -(mass_ + added_.surge) * u * r + y_h - normal_force * cd + y_w + y_lift;
+  out.yaw = n_h - x_r_ * normal_force * cd + n_w + n_lift;
+  out.roll_wave = k_w;
+  out.roll_restoring =
+      -mass_ * kGravity * restoring_lever(phi, x[kPosition], chi, S(p[kSteepness]));
+  out.roll = k_h + z_r_ * normal_force * cd - z_h_ * y_lift + added_.surge * z_h_ * u * r +
+             damping + out.roll_wave + out.roll_restoring;
+  if (!frozen_)
+    out.rudder_rate =
+        (limited(rudder_command(chi, r, S(p[kCourse]))) - delta) / autopilot_.time_constant;
+  return out;
+}
+
+template <class S>
+void FourDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
+                       const Eigen::Matrix<S, -1, 1>& p, Eigen::Matrix<S, -1, 1>& f) const {
+  using std::cos;
+  using std::sin;
+  const FourDofForces<S> q = generalized_forces(x, p);
+  const S& chi = x[kHeading];
+  f[kPosition] = (x[kSurge] * cos(chi) - x[kSway] * sin(chi) - c_) / lambda_;
+  f[kSurge] = q.surge / (mass_ + added_.surge);
+  f[kSway] = q.sway / (mass_ + added_.sway);
+  f[kHeading] = x[kYawRate];
+  f[kYawRate] = q.yaw / (izz_ + added_.yaw);
+  f[kRoll] = x[kRollRate];
+  f[kRollRate] = q.roll / (ixx_ + added_.roll);
+  if (!frozen_) f[kRudder] = q.rudder_rate;
 }
 
 }  // namespace ship

@@ -1,0 +1,90 @@
+// The 6-DOF model (issue 7 sec. 5) for the built-in 150 m ittc-container (Ayaz, Vassalos &
+// Spyrou 2006 Table 1) at lambda/L = 1.25, H/lambda = 1/25, Fn 0.2, chi_c = -30 deg:
+//   - one right-hand side in double, and its Jacobian by AutoDiff;
+//   - a time-domain run of 300 s with the exact rudder clamp (analyses::simulate_four_dof, BDF):
+//     the counter realtime_factor is simulated seconds per wall second (target: >= 100 on one
+//     core). Regular waves: the model is autonomous in the wave-fixed frame; irregular waves
+//     are not yet an input of SixDof.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "analyses/simulation/four_dof_run.hpp"
+#include "ship/definition/ship_file.hpp"
+#include "ship/models/six_dof.hpp"
+
+namespace {
+
+constexpr double kDeg = ship::kPi / 180.0;
+
+const ship::SixDof& container() {
+  static const ship::Ship s = ship::load_ship("ittc-container");
+  static const ship::SixDof m = [] {
+    ship::SixDofOptions o;
+    o.manoeuvring.lambda_over_l = 1.25;
+    o.manoeuvring.rudder_limit = ship::RudderLimit::Clamp;
+    return ship::SixDof(s, o);
+  }();
+  return m;
+}
+
+cont::Vec parameters() {
+  cont::Vec p = container().parameters().defaults();
+  p[ship::SixDof::kFn] = 0.2;
+  p[ship::SixDof::kCourse] = -30.0 * kDeg;
+  p[ship::SixDof::kSteepness] = 1.0 / 25.0;
+  return p;
+}
+
+cont::Vec start() {
+  const ship::SixDof& m = container();
+  cont::Vec x4 = cont::Vec::Zero(8);
+  x4[ship::SixDof::kPosition] = 0.5;
+  x4[ship::SixDof::kSurge] = 0.2 * std::sqrt(ship::kGravity * 150.0);
+  x4[ship::SixDof::kHeading] = -30.0 * kDeg;
+  return m.state_from(x4);
+}
+
+void BM_SixDofRhs(benchmark::State& state) {
+  const ship::SixDof& m = container();
+  const cont::Vec x = start(), p = parameters();
+  cont::Vec f(m.dim());
+  for (auto _ : state) {
+    m.rhs(0.0, x, p, f);
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.counters["states"] = m.dim();
+  state.counters["sections"] = m.wetted_hull().sections();
+}
+BENCHMARK(BM_SixDofRhs)->Unit(benchmark::kMicrosecond);
+
+void BM_SixDofJacobian(benchmark::State& state) {
+  const ship::SixDof& m = container();
+  const cont::Vec x = start(), p = parameters();
+  cont::Mat fx;
+  for (auto _ : state) {
+    m.jacobian(0.0, x, p, fx, nullptr);
+    benchmark::DoNotOptimize(fx.data());
+  }
+}
+BENCHMARK(BM_SixDofJacobian)->Unit(benchmark::kMicrosecond);
+
+void BM_SixDofSimulation300s(benchmark::State& state) {
+  const ship::SixDof& m = container();
+  analyses::FourDofRunSettings settings;
+  settings.t_end = 300.0;
+  settings.dt = 0.5;
+  for (auto _ : state) {
+    const auto run =
+        analyses::simulate_four_dof(m, m.manoeuvring(), parameters(), start(), settings);
+    benchmark::DoNotOptimize(run.series.x.data());
+    state.counters["steps"] = static_cast<double>(run.series.statistics.steps);
+  }
+  state.counters["realtime_factor"] = benchmark::Counter(
+      300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SixDofSimulation300s)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,235 @@
+// SixDof (FourDof plus heave, pitch and radiation memory): exact Jacobian against finite
+// differences, mirror symmetry, the calm-water floating position at rest, the roll restoring of
+// the wetted hull against the GZ curve of the hydrostatics (free sinkage and trim), and the
+// heave mode of the linearised model against the frequency-domain equation of motion.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <iostream>
+#include <memory>
+#include <random>
+
+#include "cont/core/finite_difference.hpp"
+#include "ship/definition/ship_file.hpp"
+#include "ship/hydrostatics/floating_equilibrium.hpp"
+#include "ship/hydrostatics/ship_hydrostatics.hpp"
+#include "ship/models/six_dof.hpp"
+
+namespace {
+
+using ship::kPi;
+using ship::SixDof;
+
+const ship::Ship& seiner() {
+  static const ship::Ship s = ship::load_ship("a2-purse-seiner");
+  return s;
+}
+const SixDof& model() {
+  static const SixDof m(seiner());
+  return m;
+}
+
+cont::Vec parameters(double fn, double course, double steepness) {
+  cont::Vec p = model().parameters().defaults();
+  p[SixDof::kFn] = fn;
+  p[SixDof::kCourse] = course;
+  p[SixDof::kSteepness] = steepness;
+  return p;
+}
+
+cont::Vec generic_state(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const SixDof& m = model();
+  cont::Vec x4(8);
+  x4 << 0.3 + 0.2 * unit(rng), 7.0 + unit(rng), 0.3 * unit(rng), 0.2 * unit(rng), 0.02 * unit(rng),
+      0.3 * unit(rng), 0.1 * unit(rng), 0.2 * unit(rng);
+  cont::Vec x = m.state_from(x4);
+  x[SixDof::kHeave] += 0.2 * unit(rng);
+  x[SixDof::kHeaveRate] = 0.3 * unit(rng);
+  x[SixDof::kPitch] += 0.03 * unit(rng);
+  x[SixDof::kPitchRate] = 0.02 * unit(rng);
+  for (int i = SixDof::kMemory; i < m.dim(); ++i) x[i] = 1e-2 * unit(rng);
+  return x;
+}
+
+TEST(SixDof, StateAndRadiation) {
+  const SixDof& m = model();
+  EXPECT_EQ(m.dim(), 12 + m.heave_radiation().memory.order() + m.pitch_radiation().memory.order());
+  EXPECT_EQ(static_cast<int>(m.state_names().size()), m.dim());
+  for (const ship::RadiationModel* r : {&m.heave_radiation(), &m.pitch_radiation()}) {
+    EXPECT_GT(r->added_mass_infinity, 0.0);
+    EXPECT_TRUE(r->memory.stable());
+    EXPECT_TRUE(r->memory.passive);
+    EXPECT_LE(r->memory.fit_error, m.options().memory_fit_error);
+  }
+  std::cout << "a2-purse-seiner: A33(inf) " << m.heave_radiation().added_mass_infinity / 1e3
+            << " t (m " << seiner().mass() / 1e3 << " t), A55(inf) "
+            << m.pitch_radiation().added_mass_infinity << " kg m^2, A35 "
+            << m.heave_pitch_added_mass() << " kg m; memory orders "
+            << m.heave_radiation().memory.order() << " + " << m.pitch_radiation().memory.order()
+            << " (fit errors " << m.heave_radiation().memory.fit_error << ", "
+            << m.pitch_radiation().memory.fit_error << "; samples up to "
+            << m.heave_radiation().omega.back() << " rad/s)\n";
+}
+
+TEST(SixDof, JacobianMatchesFiniteDifferences) {
+  const SixDof& m = model();
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 3; ++trial) {
+    const cont::Vec x = generic_state(rng);
+    const cont::Vec p = parameters(0.3 + 0.02 * trial, -0.2, 0.06);
+    cont::Mat fx, fp, fx_fd, fp_fd;
+    m.jacobian(0.0, x, p, fx, &fp);
+    cont::finite_difference_jacobian(m, 0.0, x, p, fx_fd, &fp_fd);
+    for (int j = 0; j < fx.cols(); ++j) {
+      const double scale = std::max(fx.col(j).cwiseAbs().maxCoeff(), 1e-300);
+      EXPECT_LT((fx.col(j) - fx_fd.col(j)).cwiseAbs().maxCoeff() / scale, 1e-6)
+          << "column " << j << " (" << m.state_names()[static_cast<std::size_t>(j)] << ")";
+    }
+    for (int j = 0; j < fp.cols(); ++j) {
+      const double scale = std::max(fp.col(j).cwiseAbs().maxCoeff(), 1e-300);
+      EXPECT_LT((fp.col(j) - fp_fd.col(j)).cwiseAbs().maxCoeff() / scale, 1e-6)
+          << "parameter " << j;
+    }
+  }
+}
+
+TEST(SixDof, MirrorSymmetry) {
+  const SixDof& m = model();
+  std::mt19937 rng(11);
+  const cont::Vec x = generic_state(rng);
+  const cont::Vec p = parameters(0.32, -0.2, 0.06);
+  cont::Vec sx = x, sp = p;
+  for (int i : {SixDof::kSway, SixDof::kHeading, SixDof::kYawRate, SixDof::kRoll, SixDof::kRollRate,
+                SixDof::kRudder})
+    sx[i] = -sx[i];
+  sp[SixDof::kCourse] = -sp[SixDof::kCourse];
+  cont::Vec f(m.dim()), g(m.dim());
+  m.rhs(0.0, x, p, f);
+  m.rhs(0.0, sx, sp, g);
+  for (int i = 0; i < m.dim(); ++i) {
+    const bool odd = i == SixDof::kSway || i == SixDof::kHeading || i == SixDof::kYawRate ||
+                     i == SixDof::kRoll || i == SixDof::kRollRate || i == SixDof::kRudder;
+    EXPECT_NEAR(g[i], odd ? -f[i] : f[i], 1e-9 * (1.0 + std::abs(f[i])))
+        << m.state_names()[static_cast<std::size_t>(i)];
+  }
+}
+
+// In calm water at rest on the calm attitude the vertical modes are in equilibrium, and the
+// roll moment of the wetted hull at a heel with the free sinkage and trim of that heel is the
+// hydrostatics' -W GZ (HullIntegrator: an independent, non-templated integration).
+TEST(SixDof, CalmWaterRestoring) {
+  const SixDof& m = model();
+  const ship::ShipHydrostatics hs(seiner());
+  cont::Vec x4 = cont::Vec::Zero(8);
+  x4[SixDof::kSurge] = 0.3 * std::sqrt(ship::kGravity * seiner().length());
+  const cont::Vec p = parameters(0.3, 0.0, 0.0);
+  cont::Vec f(m.dim());
+  m.rhs(0.0, m.state_from(x4), p, f);
+  const double g = ship::kGravity;
+  EXPECT_LT(std::abs(f[SixDof::kHeaveRate]), 1e-6 * g);
+  EXPECT_LT(std::abs(f[SixDof::kPitchRate]), 1e-6 * g / seiner().length());
+  EXPECT_NEAR(f[SixDof::kRollRate], 0.0, 1e-12);
+  const double weight = seiner().mass() * g;
+  for (double heel_deg : {10.0, 30.0, 60.0}) {
+    const double heel = heel_deg * kPi / 180.0;
+    const auto levers = hs.righting_levers({heel});
+    const ship::Attitude& a = levers.front().attitude;
+    const ship::Wrench6<double> w =
+        m.wetted_hull()(a.heave, a.heel, a.trim, 0.0, 0.0, 0.0, m.manoeuvring().wave_number());
+    EXPECT_NEAR(w[3], -weight * levers.front().gz, 1e-6 * weight * 0.1) << heel_deg << " deg";
+    EXPECT_NEAR(w[2], -weight, 1e-6 * weight) << heel_deg << " deg";
+  }
+}
+
+// The heave and pitch modes of the model linearised at rest in calm water. The block of heave,
+// pitch and memory decouples from the others there, so its eigenvalues s are the roots of the
+// frequency-domain equations of motion with the fitted kernels K^(s) = C (s I - A)^-1 B:
+//   det [C33 + s^2 (m + A33) + s K33^(s),  C35 + s^2 A35;
+//        C53 + s^2 A35,                    C55 + s^2 (I_yy + A55) + s K55^(s)] = 0,
+// C_ij = -dF_i/dx_j of the wetted hull (central differences). The heave root's frequency is
+// near the undamped natural frequency of strip theory in heave alone, C33 = w^2 (m + A33(w))
+// (shifted by the pitch coupling and the damping).
+TEST(SixDof, HeaveAndPitchModesOfTheLinearisedModel) {
+  const SixDof& m = model();
+  cont::Vec x4 = cont::Vec::Zero(8);
+  x4[SixDof::kSurge] = 0.3 * std::sqrt(ship::kGravity * seiner().length());
+  const cont::Vec x = m.state_from(x4);
+  const cont::Vec p = parameters(0.3, 0.0, 0.0);
+  cont::Mat fx;
+  m.jacobian(0.0, x, p, fx, nullptr);
+  // The vertical block: rows and columns z, w, theta, q and the memory states.
+  std::vector<int> block{SixDof::kHeave, SixDof::kHeaveRate, SixDof::kPitch, SixDof::kPitchRate};
+  for (int i = SixDof::kMemory; i < m.dim(); ++i) block.push_back(i);
+  const int nb = static_cast<int>(block.size());
+  cont::Mat sub(nb, nb);
+  for (int i = 0; i < nb; ++i)
+    for (int j = 0; j < m.dim(); ++j) {
+      const auto at = std::find(block.begin(), block.end(), j);
+      if (at != block.end())
+        sub(i, at - block.begin()) = fx(block[i], j);
+      else
+        EXPECT_LT(std::abs(fx(block[i], j)), 1e-12 * fx.row(block[i]).cwiseAbs().maxCoeff())
+            << "row " << block[i] << " column " << j;
+    }
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<cont::Mat>(sub).eigenvalues();
+  const double k = m.manoeuvring().wave_number();
+  const auto hull = [&](double dz, double dtheta) {
+    return m.wetted_hull()(x[SixDof::kHeave] + dz, 0.0, x[SixDof::kPitch] + dtheta, 0.0, 0.0, 0.0,
+                           k);
+  };
+  const double hz = 1e-4, ht = 1e-5;
+  const double c33 = -(hull(hz, 0)[2] - hull(-hz, 0)[2]) / (2 * hz);
+  const double c35 = -(hull(0, ht)[2] - hull(0, -ht)[2]) / (2 * ht);
+  const double c53 = -(hull(hz, 0)[4] - hull(-hz, 0)[4]) / (2 * hz);
+  const double c55 = -(hull(0, ht)[4] - hull(0, -ht)[4]) / (2 * ht);
+  const ship::RadiationModel &rh = m.heave_radiation(), &rp = m.pitch_radiation();
+  const double mass = seiner().mass(), a35 = m.heave_pitch_added_mass();
+  using C = std::complex<double>;
+  const auto kernel = [](const ship::RadiationMemory& r, C s) {
+    const int n = r.order();
+    const Eigen::MatrixXcd resolvent =
+        (s * Eigen::MatrixXcd::Identity(n, n) - r.A.cast<C>()).inverse();
+    return (r.C.cast<C>() * resolvent * r.B.cast<C>())(0, 0);
+  };
+  const auto det = [&](C s) {
+    const C d33 = c33 + s * s * (mass + rh.added_mass_infinity) + s * kernel(rh.memory, s);
+    const C d55 =
+        c55 + s * s * (m.pitch_inertia() + rp.added_mass_infinity) + s * kernel(rp.memory, s);
+    return d33 * d55 - (c35 + s * s * a35) * (c53 + s * s * a35);
+  };
+  // Undamped heave natural frequency from the sampled A33(w) (linear interpolation, bisection).
+  const auto a33 = [&](double w) {
+    for (std::size_t i = 0; i + 1 < rh.omega.size(); ++i)
+      if (w <= rh.omega[i + 1]) {
+        const double t = (w - rh.omega[i]) / (rh.omega[i + 1] - rh.omega[i]);
+        return (1 - t) * rh.added_mass[i] + t * rh.added_mass[i + 1];
+      }
+    return rh.added_mass.back();
+  };
+  double lo = rh.omega.front(), hi = rh.omega.back();
+  for (int i = 0; i < 60; ++i) {
+    const double w = 0.5 * (lo + hi);
+    (c33 - w * w * (mass + a33(w)) > 0 ? lo : hi) = w;
+  }
+  const double omega_n = 0.5 * (lo + hi);
+  // Every eigenvalue of the block is a root of det D(s): its characteristic polynomial is
+  // det D(s) times the kernels' denominators (degree 4 + the memory orders).
+  const double scale = std::abs(c33 * c55);
+  C heave(0.0, 0.0);
+  for (int i = 0; i < ev.size(); ++i) {
+    const C s = ev[i];
+    std::cout << "  eigenvalue " << s << ": |det D(s)| / |C33 C55| " << std::abs(det(s)) / scale
+              << "\n";
+    EXPECT_LT(s.real(), 0.0);
+    EXPECT_LT(std::abs(det(s)) / scale, 1e-6);
+    if (std::abs(s.imag() - omega_n) < std::abs(heave.imag() - omega_n)) heave = s;
+  }
+  std::cout << "heave: " << heave.imag()
+            << " rad/s; heave alone, undamped, strip theory: " << omega_n << " rad/s\n";
+  EXPECT_LT(std::abs(heave.imag() - omega_n) / omega_n, 0.1);
+}
+
+}  // namespace
