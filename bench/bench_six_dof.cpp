@@ -1,5 +1,6 @@
 // The 6-DOF model (issue 7 sec. 5) for the built-in 150 m ittc-container (Ayaz, Vassalos &
-// Spyrou 2006 Table 1) at lambda/L = 1.25, H/lambda = 1/25, Fn 0.2, chi_c = -30 deg:
+// Spyrou 2006 Table 1) at lambda/L = 1.25, H/lambda = 1/40, Fn 0.2, chi_c = -30 deg (a periodic
+// run, roll up to 19 deg; at H/lambda = 1/25 the same ship capsizes after about 2 minutes):
 //   - one right-hand side in double, and its Jacobian by AutoDiff;
 //   - a time-domain run of 300 s with the exact rudder clamp (analyses::simulate_four_dof, BDF):
 //     the counter realtime_factor is simulated seconds per wall second (target: >= 100 on one
@@ -32,7 +33,7 @@ cont::Vec parameters() {
   cont::Vec p = container().parameters().defaults();
   p[ship::SixDof::kFn] = 0.2;
   p[ship::SixDof::kCourse] = -30.0 * kDeg;
-  p[ship::SixDof::kSteepness] = 1.0 / 25.0;
+  p[ship::SixDof::kSteepness] = 1.0 / 40.0;
   return p;
 }
 

@@ -8,9 +8,11 @@
 // Method, per station of the HullIntegrator (x, Gauss weight, closed section polygon, converted
 // once to body coordinates (y, z) about G, z = KG - h down):
 //  * the water surface in the section's plane is the straight line tangent to the true (curved)
-//    cut "depth below the local surface = 0" where that cut crosses the section's centreline
-//    y = 0: the local elevation and transverse slope there. The crossing is found by Newton in
-//    double and one last Newton step in S, which carries the exact implicit derivatives. In calm
+//    cut "depth below the local surface = 0" where that cut crosses the vertical through the
+//    section's origin (G's height on the centreline; its projection on the section plane, well
+//    defined at any heel): the local elevation and transverse slope there. The crossing is found
+//    by Newton in double and one last Newton step in S, which carries the exact implicit
+//    derivatives. In calm
 //    water the line is exact. The reference inserts points along the curved cut; the difference
 //    is O(zeta_a (k sin(chi) B)^2) in elevation at the sides (tests/ship/
 //    test_wetted_hull_pressure.cpp quantifies it);
@@ -193,6 +195,7 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
   using std::cos;
   using std::exp;
   using std::sin;
+  using std::sqrt;
   constexpr int kMax = WettedHullPressureOptions::kMaxSamples;
   const bool fk = model == WavePressure::FroudeKrylov;
   const double rg = rho_g_;
@@ -245,62 +248,61 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
     const double xbv = sec.xb;
     const S zc0 = heave + r20 * xbv;  // depth of the section's body origin (y = z = 0)
     const S xi0 = xi_g + ax * xbv;
-    // The line L(y, z) = d0 + dy y + dz (z - zr) > 0 below the water.
-    S d0, dy, dz, zr;
+    // The line L(y, z) = c0 + dy y + dz z > 0 below the water.
+    S c0s, dy, dz;
     if (!wave) {
-      d0 = zc0;
+      c0s = zc0;
       dy = r21;
       dz = r22;
-      zr = zero;
     } else {
-      // Newton in double for the centreline crossing D(0, z) = 0, then one step in S.
+      // Where the cut crosses the section's vertical through its origin, (y, z) = s (uy, uz),
+      // (uy, uz) the unit projection of the vertical on the section plane: the depth grows
+      // along it at the rate n = |cos(theta)|, at any heel. Newton in double for D(s) = 0,
+      // then one step in S.
+      const double r21_v = scalar_value(r21), ay_v = scalar_value(ay);
+      const double n_v = std::sqrt(r21_v * r21_v + r22_v * r22_v);
+      const double uy_v = r21_v / n_v, uz_v = r22_v / n_v, au_v = ay_v * uy_v + az_v * uz_v;
       const double zc0_v = heave_v + r20_v * xbv, xi0_v = scalar_value(xi0);
       // Warm start from the previous section's crossing (the surface varies smoothly in x).
-      double z = have_previous ? previous_z : std::abs(r22_v) > 0.05 ? -zc0_v / r22_v : sec.zc;
+      double sv = have_previous ? previous_z : -zc0_v / n_v;
       const double span = 4.0 * (sec.hy + sec.hz) + 4.0 * a_v;
       bool ok = false;
       for (int it = 0; it < 30; ++it) {
-        const double ph = k * (xi0_v + az_v * z);
-        const double d = zc0_v + r22_v * z - a_v * std::cos(ph);
-        const double ddz = r22_v + a_v * k * std::sin(ph) * az_v;
-        if (!(std::abs(ddz) > 1e-3)) break;
-        const double step = d / ddz;
-        z -= step;
-        z = std::min(std::max(z, sec.zc - span), sec.zc + span);
+        const double ph = k * (xi0_v + au_v * sv);
+        const double d = zc0_v + n_v * sv - a_v * std::cos(ph);
+        const double dds = n_v + a_v * k * std::sin(ph) * au_v;
+        if (!(std::abs(dds) > 1e-3)) break;
+        const double step = d / dds;
+        sv -= step;
+        sv = std::min(std::max(sv, -span - std::abs(zc0_v)), span + std::abs(zc0_v));
         if (std::abs(step) < 1e-14 * depth_scale_) {
           ok = true;
           break;
         }
       }
       have_previous = ok;
-      previous_z = z;
-      const S ph = k * (xi0 + az * z);
+      previous_z = sv;
+      const S n = sqrt(r21 * r21 + r22 * r22);
+      const S uy = r21 / n, uz = r22 / n, au = ay * uy + az * uz;
+      const S ph = k * (xi0 + au * sv);
       const S cph = cos(ph), sph = sin(ph);
-      const S slope = amplitude * k * sph;
-      S d = zc0 + r22 * z - amplitude * cph;
-      S ddz = r22 + slope * az;
-      if (ok) {
-        zr = z - d / ddz;  // value z (converged), derivative the implicit one
-        // sin, cos at zr = z + e, e ~ 0 in value: cos(ph + k az e) = cph - sph k az e exactly in
-        // value and first derivatives.
-        const S e = k * az * (zr - z);
-        const S c2 = cph - sph * e, s2 = sph + cph * e;
-        const S slope2 = amplitude * k * s2;
-        d0 = zc0 + r22 * zr - amplitude * c2;
-        dy = r21 + slope2 * ay;
-        dz = r22 + slope2 * az;
-      } else {  // no crossing found (e.g. heel near 90 deg): the tangent at the fixed point
-        zr = S(zero + z);
-        d0 = d;
-        dy = r21 + slope * ay;
-        dz = ddz;
-      }
+      const S d = zc0 + n * sv - amplitude * cph;
+      const S dds = n + amplitude * k * sph * au;
+      // s_r: value sv (converged), derivative the implicit one; sin, cos at s_r = sv + e, e ~ 0
+      // in value: cos(ph + k au e) = cph - sph k au e exactly in value and first derivatives.
+      const S sr = ok ? S(sv - d / dds) : S(zero + sv);
+      const S e = k * au * (sr - sv);
+      const S c2 = cph - sph * e, s2 = sph + cph * e;
+      const S slope = amplitude * k * s2;
+      const S d0 = zc0 + n * sr - amplitude * c2;  // 0 in value when converged
+      dy = r21 + slope * ay;
+      dz = r22 + slope * az;
+      c0s = d0 - dy * (sr * uy) - dz * (sr * uz);
     }
-    const double d0v = scalar_value(d0), dyv = scalar_value(dy), dzv = scalar_value(dz),
-                 zrv = scalar_value(zr);
+    const double dyv = scalar_value(dy), dzv = scalar_value(dz);
     const std::size_t n = sec.y.size();
     // Wet flags of the vertices (values only).
-    const double c0 = d0v - dzv * zrv;
+    const double c0 = scalar_value(c0s);
     std::size_t wet_count = 0, start = n;
     for (std::size_t i = 0; i < n; ++i) {
       wet[i] = c0 + dyv * sec.y[i] + dzv * sec.z[i] > 0.0;
@@ -341,7 +343,6 @@ Wrench6<S> WettedHullPressure::evaluate(const S& heave_in, const S& heel_in, con
       // crossing on edge (a - 1, a) and left through the crossing on edge (b, b + 1); every exit
       // is joined along the line to the next entry (Sutherland-Hodgman order).
       // The line as c0 + dy y + dz z, rounded as the wet flags (one side of zero each).
-      const S c0s = d0 - dz * zr;
       auto crossing = [&](std::size_t i, std::size_t j, S& cy, S& cz) {
         const S li = c0s + dy * sec.y[i] + dz * sec.z[i];
         const S lj = c0s + dy * sec.y[j] + dz * sec.z[j];
