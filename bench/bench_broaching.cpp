@@ -51,6 +51,20 @@ void BM_BroachingThresholdSingleCondition(benchmark::State& state) {
 }
 BENCHMARK(BM_BroachingThresholdSingleCondition)->Unit(benchmark::kMillisecond);
 
+// The same with the continued orbit certified by the manifolds at its Fn +- 1e-7 only
+// (BroachingSettings::certificate_radius; the bracket is then 2e-7 wide instead of 1e-9).
+void BM_BroachingThresholdSingleConditionRadiusCertificate(benchmark::State& state) {
+  seiner();
+  analyses::BroachingSettings settings;
+  settings.certificate_radius = 1e-7;
+  for (auto _ : state) {
+    const auto t = analyses::broaching_threshold(seiner(), -10.0 * kDeg, kSteepness, settings);
+    benchmark::DoNotOptimize(t.fn_cr);
+    state.counters["manifolds"] = t.manifolds;
+  }
+}
+BENCHMARK(BM_BroachingThresholdSingleConditionRadiusCertificate)->Unit(benchmark::kMillisecond);
+
 void BM_BroachingThresholdAlongCourses(benchmark::State& state) {
   const std::vector<double> courses = grid(0.0, -30.0 * kDeg, 100);
   const double steepness[] = {kSteepness};

@@ -70,13 +70,22 @@ class BroachingCommand : public Command {
                  "The course and wavelength (ranges A:B) with the lowest threshold (NLopt)");
     app.add_option("--max-evaluations", max_evaluations_,
                    "--worst-case: threshold evaluations allowed (default 60)");
+    app.add_option("--certificate-radius", certificate_radius_,
+                   "Single course off 0: certify the continued BVP by the manifolds at its Fn "
+                   "+- R only (bracket 2R wide; default: refined to 1e-9)");
     output_.declare(app);
   }
 
   int run(const Invocation& invocation) override {
+    if (worst_case_ && !certificate_radius_.empty())
+      throw cont::InputError("--certificate-radius", certificate_radius_, "not with --worst-case");
     if (worst_case_) return run_worst_case(invocation);
     if (!max_evaluations_.empty())
       throw cont::InputError("--max-evaluations", max_evaluations_, "only with --worst-case");
+    if (!certificate_radius_.empty() &&
+        (heading_deg_.find(':') != std::string::npos || steepness_.find(':') != std::string::npos))
+      throw cont::InputError("--certificate-radius", certificate_radius_,
+                             "only for a single course and steepness");
     if (heading_deg_.find(':') != std::string::npos || steepness_.find(':') != std::string::npos)
       return run_line(invocation);
     if (arclength_)
@@ -107,7 +116,15 @@ class BroachingCommand : public Command {
     model_flags_.apply(steepness, options);
     const ship::FourDof model(ship, options);
     const double course = heading_deg * kDeg;
-    const analyses::BroachingThreshold t = analyses::broaching_threshold(model, course, steepness);
+    analyses::BroachingSettings settings;
+    if (!certificate_radius_.empty()) {
+      settings.certificate_radius = positive_number(certificate_radius_, "--certificate-radius");
+      if (!(settings.certificate_radius <= 0.5 * settings.bvp_tolerance))
+        throw cont::InputError("--certificate-radius", certificate_radius_,
+                               "must be <= 5e-7 (half the BVP's tolerance against the bracket)");
+    }
+    const analyses::BroachingThreshold t =
+        analyses::broaching_threshold(model, course, steepness, settings);
     std::optional<analyses::OvertakenMotion> overtaken;
     std::optional<cont::AveragedRotation> averaged;
     std::string averaged_failure;
@@ -473,6 +490,7 @@ class BroachingCommand : public Command {
     return kExitOk;
   }
 
+  std::string certificate_radius_;
   std::string ship_, lambda_over_l_, steepness_, heading_deg_, max_time_, max_evaluations_,
       overtaken_fn_;
   bool manifolds_ = false, worst_case_ = false, arclength_ = false;

@@ -154,3 +154,26 @@ TEST(CliChart, ContinuationAndSimulationAgreeToTheGrid) {
 }
 
 }  // namespace
+
+// --certificate-radius R: the continued BVP at chi_c = -10 deg certified by the two manifolds at
+// Fn_cr +- R (the bracket 2R wide, containing the threshold of the default 1e-9 bracket).
+TEST(CliBroaching, CertificateRadius) {
+  const auto base = with(with({"broaching", "a2-purse-seiner"}, kWave), {"--heading-deg", "-10"});
+  const auto r = cli_test::run(with(base, {"--json", "--certificate-radius", "1e-7"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out)["results"];
+  const double fn = j["fn_cr"], lo = j["bracket"][0], hi = j["bracket"][1];
+  EXPECT_TRUE(j["bvp"].get<bool>());
+  EXPECT_NEAR(hi - lo, 2e-7, 1e-12);
+  EXPECT_NEAR(0.5 * (lo + hi), fn, 1e-12);
+  // The default bracket (1e-9 wide) lies inside.
+  const json d = json::parse(cli_test::run(with(base, {"--json"})).out)["results"];
+  EXPECT_GE(d["bracket"][0].get<double>(), lo);
+  EXPECT_LE(d["bracket"][1].get<double>(), hi);
+  EXPECT_LT(j["manifolds"].get<int>(), d["manifolds"].get<int>());
+  for (const char* bad : {"0", "-1e-7", "1e-6", "x"}) {
+    const auto e = cli_test::run(with(base, {"--certificate-radius", bad}));
+    EXPECT_EQ(e.exit_code, 2) << bad;
+    EXPECT_NE(e.err.find("--certificate-radius"), std::string::npos) << e.err;
+  }
+}

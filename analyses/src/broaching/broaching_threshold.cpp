@@ -5,9 +5,12 @@
 #include <limits>
 #include <optional>
 
+#include <Eigen/Eigenvalues>
+
 #include "cont/connection/connection_search.hpp"
 #include "cont/connection/connection_solver.hpp"
 #include "cont/core/errors.hpp"
+#include "cont/core/invariant_subspace.hpp"
 #include "ship/models/four_dof.hpp"
 
 namespace analyses {
@@ -17,7 +20,8 @@ namespace {
 using ship::FourDof;
 constexpr const char* kAlgorithm = "broaching threshold";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kSaddleRadius = 0.02;  // scaled, as for the surge equation
+constexpr double kSaddleRadius = 0.02;                   // scaled, as for the surge equation
+constexpr double kCourseStep = 5.0 * ship::kPi / 180.0;  // of the continuation in chi_c
 
 void check_case(double course, double steepness) {
   if (!(std::abs(course) < 0.5 * ship::kPi))
@@ -162,6 +166,8 @@ CaseSearch case_search(const FourDof& model, double course, double steepness,
   c.bracket.tolerance = settings.bracket_tolerance;
   c.bvp.endpoint_distance = settings.endpoint_distance;
   c.bvp.scale = c.scale;
+  c.bvp.adapt_passes = 1;  // a second pass moves Fn_cr by < 1e-13 (a2-purse-seiner)
+
   return c;
 }
 
@@ -184,16 +190,65 @@ BroachingThreshold case_header(const FourDof& model, const CaseSearch& c, double
   return out;
 }
 
+// The search of `c` on the invariant subspace `sub`: states restricted, each fate evaluated on
+// the lifted state.
+cont::ConnectionSearch restricted(const cont::ConnectionSearch& whole,
+                                  const cont::InvariantSubspace& sub) {
+  cont::ConnectionSearch r = whole;
+  r.shift = sub.restrict(whole.shift);
+  r.source_guess = sub.restrict(whole.source_guess);
+  const auto guess_at = whole.source_guess_at;
+  r.source_guess_at = [guess_at, &sub](const cont::Vec& q) { return sub.restrict(guess_at(q)); };
+  r.manifold.scale = sub.restrict(whole.manifold.scale);
+  r.manifold.orientation = sub.restrict(whole.manifold.orientation);
+  const auto fates = whole.fates;
+  r.fates = [fates, &sub](const cont::Saddle& source, const cont::Saddle& target,
+                          const cont::Vec& q) {
+    cont::Saddle s = source, t = target;
+    s.x = sub.lift(source.x);
+    t.x = sub.lift(target.x);
+    cont::ManifoldFates f = fates(s, t, q);
+    for (cont::FateEvent& e : f.events)
+      e.g = [g = e.g, &sub](const cont::Vec& x) { return g(sub.lift(x)); };
+    if (f.section)
+      f.section->g = [g = f.section->g, &sub](const cont::Vec& x) { return g(sub.lift(x)); };
+    return f;
+  };
+  return r;
+}
+
+cont::ConnectingOrbit lifted(const cont::ConnectingOrbit& o, const cont::InvariantSubspace& sub) {
+  cont::ConnectingOrbit w = o;
+  w.values = sub.lift_columns(o.values);
+  w.source = sub.lift(o.source);
+  w.target = sub.lift(o.target);
+  if (o.shifted()) w.shift = sub.lift_direction(o.shift);
+  return w;
+}
+
 // Bracket over the whole range, then the BVP from the manifold at the end with the smaller
 // |gap| (the closer to the connection, as cont::connection_threshold). The mesh resolves the
 // fastest oscillation of the target (the roll mode) with at least 4 intervals per period.
+// At chi_c = 0 the whole computation runs in the symmetric subspace (xi_G, u), invariant there
+// for a port-starboard symmetric hull (v = chi = r = phi = p = delta = 0; checked at the crest
+// saddle), and the orbit is lifted: the same collocation equations without the lateral rows,
+// a quarter of the unknowns.
 BroachingThreshold bracket_then_bvp(const FourDof& model, double course, double steepness,
                                     const BroachingSettings& settings) {
   CaseSearch c = case_search(model, course, steepness, settings);
   BroachingThreshold out = case_header(model, c, course, steepness);
+  std::optional<cont::InvariantSubspace> sym;
+  if (course == 0.0) {
+    sym.emplace(model, std::vector<int>{FourDof::kPosition, FourDof::kSurge},
+                cont::Vec::Zero(model.dim()));
+    if (sym->invariance_defect(sym->restrict(c.search.source_guess), c.p) > 1e-12) sym.reset();
+  }
+  const cont::VectorField& field = sym ? static_cast<const cont::VectorField&>(*sym) : model;
+  const cont::ConnectionSearch search = sym ? restricted(c.search, *sym) : c.search;
+  if (sym) c.bvp.scale = sym->restrict(c.bvp.scale);
   cont::ConnectionBracket b;
   try {
-    b = cont::bracket_connection(model, c.p, c.search, c.lo, c.hi, c.bracket);
+    b = cont::bracket_connection(field, c.p, search, c.lo, c.hi, c.bracket);
   } catch (const cont::InputError& e) {
     // The same fate at both ends: a threshold outside (lo, hi), not a bad input.
     throw cont::NumericalError(kAlgorithm, e.what());
@@ -203,17 +258,22 @@ BroachingThreshold bracket_then_bvp(const FourDof& model, double course, double 
   out.fn_cr = br.estimate();
   const cont::ManifoldGap& closer = std::abs(br.at_lo.gap) <= std::abs(br.at_hi.gap) ? b.lo : b.hi;
   try {
-    cont::ConnectingOrbit guess = cont::connection_guess(model, closer, c.bvp);
+    cont::ConnectingOrbit guess = cont::connection_guess(field, closer, c.bvp);
+    // The target's eigenvalues in the whole state space (the roll mode included).
+    cont::Mat jac;
+    model.jacobian(0.0, sym ? sym->lift(closer.target.x) : closer.target.x, closer.parameters, jac,
+                   nullptr);
+    const cont::CVec eigenvalues = Eigen::EigenSolver<cont::Mat>(jac, false).eigenvalues();
     double omega = 0.0;
-    for (const cont::Complex& l : closer.target.eigenvalues)
-      omega = std::max(omega, std::abs(l.imag()));
+    for (const cont::Complex& l : eigenvalues) omega = std::max(omega, std::abs(l.imag()));
     const int needed = static_cast<int>(std::ceil(4.0 * guess.T * omega / (2.0 * ship::kPi)));
     if (needed > c.bvp.intervals) {
       c.bvp.intervals = std::min(needed, 2000);
-      guess = cont::connection_guess(model, closer, c.bvp);
+      guess = cont::connection_guess(field, closer, c.bvp);
     }
-    guess.shift = c.search.shift;
-    const cont::ConnectingOrbit orbit = cont::solve_connection(model, guess, FourDof::kFn, c.bvp);
+    guess.shift = search.shift;
+    cont::ConnectingOrbit orbit = cont::solve_connection(field, guess, FourDof::kFn, c.bvp);
+    if (sym) orbit = lifted(orbit, *sym);
     const double fn = orbit.parameters[FourDof::kFn];
     const double slack = 0.1 * br.width() + 1e-8 * (1.0 + std::abs(fn));
     if (!(fn >= br.lo - slack && fn <= br.hi + slack))
@@ -231,8 +291,9 @@ BroachingThreshold bracket_then_bvp(const FourDof& model, double course, double 
 }
 
 // Certifies a continued connecting orbit at its course: the bracket of the manifold's fates in
-// a window around its Fn (+-1e-5, widened tenfold until the ends differ), refined to the
-// bracket tolerance; the orbit's Fn must lie in it (with the slack of the BVP check).
+// a window around its Fn (+-bvp_tolerance, or +-certificate_radius; widened tenfold until the
+// ends differ), refined to the bracket tolerance (or to the window 2 certificate_radius: two
+// manifolds when the orbit is that close); the orbit's Fn must lie in it.
 BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& orbit,
                              const BroachingSettings& settings, int manifolds_before) {
   const double course = orbit.parameters[FourDof::kCourse];
@@ -241,11 +302,14 @@ BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& 
   BroachingThreshold out = case_header(model, c, course, steepness);
   out.manifolds = manifolds_before;
   const double fn = orbit.parameters[FourDof::kFn];
-  for (double w = 1e-5;; w *= 10.0) {
+  const double radius = settings.certificate_radius;
+  cont::BracketSettings refine = c.bracket;
+  if (radius > 0.0) refine.tolerance = 2.0 * radius * (1.0 + 1e-9);
+  for (double w = radius > 0.0 ? radius : settings.bvp_tolerance;; w *= 10.0) {
     const double lo = std::max(c.lo, fn - w), hi = std::min(c.hi, fn + w);
     try {
       const cont::ConnectionBracket b =
-          cont::bracket_connection(model, c.p, c.search, lo, hi, c.bracket);
+          cont::bracket_connection(model, c.p, c.search, lo, hi, refine);
       record_bracket(b.bracket, out);
       break;
     } catch (const cont::InputError&) {
@@ -296,6 +360,8 @@ BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& 
 BroachingThreshold broaching_threshold(const FourDof& model, double course, double steepness,
                                        const BroachingSettings& settings) {
   check_case(course, steepness);
+  if (!(settings.certificate_radius >= 0.0 && settings.certificate_radius < 1e-2))
+    throw cont::InputError(kAlgorithm, "certificate_radius", "must be in [0, 1e-2)");
   if (model.frozen_rudder())
     throw cont::InputError(kAlgorithm, "model", "needs the autopilot variant of FourDof");
   // At chi_c = 0 the connection lies in the symmetric subspace (v = chi = r = phi = p = delta
@@ -316,8 +382,8 @@ BroachingThreshold broaching_threshold_from(const FourDof& model,
   // In steps of at most 1 deg, then certified by a bracket of the manifold's fates around its
   // value: a bracket over the whole range would follow many slowly decaying roll oscillations.
   if (!symmetric.bvp) return bracket_then_bvp(model, course, steepness, settings);
-  const int steps = std::max(
-      1, static_cast<int>(std::ceil(std::abs(course - symmetric.course) / (ship::kPi / 180.0))));
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::abs(course - symmetric.course) / (kCourseStep))));
   std::vector<double> path(static_cast<std::size_t>(steps) + 1);
   for (int i = 0; i <= steps; ++i)
     path[static_cast<std::size_t>(i)] = symmetric.course + (course - symmetric.course) * i / steps;

@@ -97,8 +97,11 @@ ConnectingOrbit sampled_orbit(const Sample& sample, double t0, double T, int int
 
 ConnectingOrbit newton_on(const VectorField& field, const ConnectingOrbit& guess,
                           const std::vector<int>& free, const NewtonSettings& newton) {
+  // Chord iterations (refactorised when the contraction is poor, chord_newton.hpp): a
+  // collocation Jacobian costs one KLU factorisation, the corrections are cheap.
   ConnectionProblem problem(field, guess, free);
-  const NewtonResult r = newton_solve(problem, problem.pack(guess), newton);
+  ChordNewton chord(newton);
+  const NewtonResult r = chord.solve(problem, problem.pack(guess));
   if (!r.converged)
     throw NumericalError(
         "connecting orbit Newton (collocation, NTST = " + std::to_string(guess.mesh.intervals()) +

@@ -49,6 +49,12 @@ struct BroachingSettings {
   /// A continued connecting orbit is accepted if its Fn lies within this of the certifying
   /// bracket (its truncation error: the roll mode is weakly damped).
   double bvp_tolerance = 1e-6;
+  /// > 0: off chi_c = 0 the continued orbit is certified by the fates at its Fn +- this radius
+  /// only (two manifolds when they differ; else the window widens tenfold and is bisected to
+  /// twice the radius): the bracket then has width 2 certificate_radius and proves the
+  /// threshold within it, instead of being refined to bracket_tolerance. Must be
+  /// <= bvp_tolerance / 2 to certify the BVP's value to bvp_tolerance.
+  double certificate_radius = 0.0;
   /// false: off chi_c = 0 the continued orbit's Fn is returned without the certifying bracket
   /// (bracket_lo = bracket_hi = NaN; for searches over many conditions).
   bool certify = true;
