@@ -5,12 +5,15 @@
 //   - a time-domain run of 300 s with the exact rudder clamp (analyses::simulate_four_dof, BDF):
 //     the counter realtime_factor is simulated seconds per wall second (target: >= 100 on one
 //     core). Regular waves: the model is autonomous in the wave-fixed frame; irregular waves
-//     are not yet an input of SixDof.
+//     are not yet an input of SixDof;
+//   - periodic-orbit continuation of the 6-DOF model with memory states (NTST = 40), below.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "analyses/broaching/overtaken_motion.hpp"
 #include "analyses/simulation/four_dof_run.hpp"
+#include "cont/periodic/orbit_continuation.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/models/six_dof.hpp"
 
@@ -85,6 +88,32 @@ void BM_SixDofSimulation300s(benchmark::State& state) {
       300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SixDofSimulation300s)->Unit(benchmark::kMillisecond);
+
+// Periodic-orbit continuation of the 6-DOF model with its memory states (a2-purse-seiner, 19
+// states, NTST = 40, NCOL = 4): the overtaken motion at Fn 0.25, lambda/L 1.5, H = 1 m, started
+// outside the timed loop (overtaken_orbit); each iteration continues it by 4 steps in the
+// steepness (pseudo-arclength, collocation Newton, Floquet multipliers at every orbit). The
+// time per step is the reported time / 4.
+void BM_SixDofOrbitContinuation4Steps(benchmark::State& state) {
+  static const ship::Ship s = ship::load_ship("a2-purse-seiner");
+  static const ship::SixDof m(s, {});
+  const double lambda = 1.5 * s.length();
+  static const cont::PeriodicOrbit start =
+      analyses::overtaken_orbit(m, 0.25, 0.0, 1.0 / lambda, {40, 4});
+  cont::OrbitSettings os;
+  os.arclength.parameter_max = 2.0 / lambda;
+  os.arclength.max_points = 5;
+  os.arclength.initial_step = 1e-3;
+  os.arclength.max_step = 0.02;
+  for (auto _ : state) {
+    const cont::OrbitBranch b =
+        cont::continue_periodic_orbits(m, start, ship::SixDof::kSteepness, os);
+    benchmark::DoNotOptimize(b.orbits.data());
+    state.counters["orbits"] = static_cast<double>(b.orbits.size());
+  }
+  state.counters["states"] = m.dim();
+}
+BENCHMARK(BM_SixDofOrbitContinuation4Steps)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

@@ -1,4 +1,4 @@
-// capsize bifurcation SHIP --model 4dof --param wave-height|steepness|heading --from A --to B
+// capsize bifurcation SHIP --model 4dof|6dof --param wave-height|steepness|heading --from A --to B
 //                     --fn F --lambda-over-l R [--heading-deg CHI] [--steepness S]
 //                     [--restoring calm|wave] [--wave-lift] [--max-orbits N] [--json] [--out DIR]
 // The bifurcation diagram of the overtaken periodic motion (analyses/bifurcation/
@@ -8,9 +8,11 @@
 // families.csv (every orbit: family, parent, parameter, period, waves per period, unstable
 // multipliers, type), poincare.csv (every wave passage: family, parameter, the state, stable),
 // metadata.json and bifurcation.png (roll at each wave passage against the parameter).
-// --model 6dof is issue 7's model and not built yet: bad input.
+// --model 6dof: the same for ship::SixDof (heave, pitch and radiation memory; the Poincare
+// section then also holds z, w, theta, q).
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <tuple>
 
@@ -25,6 +27,7 @@
 #include "cont/core/errors.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/models/six_dof.hpp"
 
 namespace capsize_cli {
 
@@ -37,7 +40,9 @@ class BifurcationCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
-    app.add_option("--model", model_, "4dof (the surge-sway-yaw-roll model)")->required();
+    app.add_option("--model", model_,
+                   "4dof (the surge-sway-yaw-roll model) or 6dof (with heave, pitch and memory)")
+        ->required();
     app.add_option("--param", param_, "wave-height [m], steepness or heading [deg]")->required();
     app.add_option("--from", from_, "Start value of the parameter")->required();
     app.add_option("--to", to_, "End value of the parameter")->required();
@@ -53,10 +58,8 @@ class BifurcationCommand : public Command {
 
   int run(const Invocation& invocation) override {
     analyses::Stopwatch clock;
-    if (model_ == "6dof")
-      throw cont::InputError("--model", model_,
-                             "the 6-DOF model is not built yet (issue 7); use 4dof");
-    if (model_ != "4dof") throw cont::InputError("--model", model_, "expected 4dof");
+    if (model_ != "4dof" && model_ != "6dof")
+      throw cont::InputError("--model", model_, "expected 4dof or 6dof");
     const double lambda_over_l = positive_number(lambda_over_l_, "--lambda-over-l");
     const double fn = positive_number(fn_, "--fn");
     const double from = analyses::parse_number(from_, "--from");
@@ -116,9 +119,25 @@ class BifurcationCommand : public Command {
     options.lambda_over_l = lambda_over_l;
     // GZ on the wave: its table at the largest steepness of the run.
     model_flags_.apply(steepness, options);
-    const FourDof model(ship, options);
-    const analyses::OvertakenBifurcationDiagram d = analyses::overtaken_bifurcation_diagram(
-        model, fn, heading_deg * kDeg, steepness, parameter, p_from, p_to, settings);
+    if (model_ == "6dof" && options.restoring != ship::Restoring::CalmWater)
+      throw cont::InputError("--restoring", "wave",
+                             "not with --model 6dof (its restoring is integrated over the "
+                             "instantaneous wetted hull)");
+    std::unique_ptr<FourDof> four;
+    std::unique_ptr<ship::SixDof> six;
+    analyses::OvertakenBifurcationDiagram d;
+    if (model_ == "6dof") {
+      ship::SixDofOptions six_options;
+      six_options.manoeuvring = options;
+      six = std::make_unique<ship::SixDof>(ship, six_options);
+      d = analyses::overtaken_bifurcation_diagram(*six, fn, heading_deg * kDeg, steepness,
+                                                  parameter, p_from, p_to, settings);
+    } else {
+      four = std::make_unique<FourDof>(ship, options);
+      d = analyses::overtaken_bifurcation_diagram(*four, fn, heading_deg * kDeg, steepness,
+                                                  parameter, p_from, p_to, settings);
+    }
+    const cont::VectorField& model = six ? static_cast<const cont::VectorField&>(*six) : *four;
     const double compute_s = clock.seconds();
 
     const auto cli_value = [&](double v) { return v / scale; };
@@ -131,6 +150,8 @@ class BifurcationCommand : public Command {
       families.push_back(
           {{"parent", d.parent[f]},
            {"orbits", b.orbits.size()},
+           {"period_start", b.orbits.front().period},
+           {"unstable_start", b.points.front().unstable},
            {"waves_per_period", std::lround(-b.orbits.front().shift[FourDof::kPosition])},
            {"stop_reason", b.stop_reason},
            {"special_points", special}});
@@ -198,11 +219,11 @@ class BifurcationCommand : public Command {
       print_json(invocation.out, nlohmann::json{{"inputs", inputs}, {"results", results}});
     } else {
       std::ostringstream os;
-      os << std::setprecision(8) << ship.name() << " 4dof, Fn " << number_text(fn) << ", lambda/L "
-         << number_text(lambda_over_l) << ": overtaken motion continued in " << param_ << " from "
-         << number_text(from) << " to " << number_text(to) << " (" << d.families.size()
-         << " families, " << d.section.size() << " wave passages, " << std::setprecision(3)
-         << compute_s << " s)\n"
+      os << std::setprecision(8) << ship.name() << " " << model_ << ", Fn " << number_text(fn)
+         << ", lambda/L " << number_text(lambda_over_l) << ": overtaken motion continued in "
+         << param_ << " from " << number_text(from) << " to " << number_text(to) << " ("
+         << d.families.size() << " families, " << d.section.size() << " wave passages, "
+         << std::setprecision(3) << compute_s << " s)\n"
          << std::setprecision(8);
       for (std::size_t f = 0; f < d.families.size(); ++f) {
         const cont::OrbitBranch& b = d.families[f];

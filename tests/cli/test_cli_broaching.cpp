@@ -74,9 +74,13 @@ TEST(CliBroaching, BadInputIsOneLineAndWritesNothing) {
             {}),
        "--restoring"},
       {{"simulate", "cusp", "--t-end", "1", "--wave-lift"}, "--wave-lift"},
-      {{"bifurcation", "a2-purse-seiner", "--model", "6dof", "--param", "wave-height", "--from",
+      {{"bifurcation", "a2-purse-seiner", "--model", "5dof", "--param", "wave-height", "--from",
         "3", "--to", "5", "--fn", "0.28", "--lambda-over-l", "1.5", "--out", out},
        "--model"},
+      {{"bifurcation", "a2-purse-seiner", "--model", "6dof", "--param", "wave-height", "--from",
+        "3", "--to", "5", "--fn", "0.28", "--lambda-over-l", "1.5", "--restoring", "wave", "--out",
+        out},
+       "--restoring"},
       {{"bifurcation", "a2-purse-seiner", "--model", "4dof", "--param", "draught", "--from", "3",
         "--to", "5", "--fn", "0.28", "--lambda-over-l", "1.5", "--out", out},
        "--param"},
@@ -176,4 +180,38 @@ TEST(CliBroaching, CertificateRadius) {
     EXPECT_EQ(e.exit_code, 2) << bad;
     EXPECT_NE(e.err.find("--certificate-radius"), std::string::npos) << e.err;
   }
+}
+
+// The 6-DOF model's overtaken motion (--model 6dof): started from the 4-DOF orbit lifted and
+// corrected by collocation in the whole state. In following seas at a low wave the surge and
+// position are those of the 4-DOF orbit (the period to 1e-3 relative), and the vertical modes
+// and memory add only multipliers inside the unit circle.
+TEST(CliBifurcation, SixDofOvertakenMotion) {
+  cli_test::TempDir dir("bifurcation-6dof");
+  const std::vector<std::string> base{"bifurcation",
+                                      "a2-purse-seiner",
+                                      "--param",
+                                      "wave-height",
+                                      "--from",
+                                      "1.0",
+                                      "--to",
+                                      "2.0",
+                                      "--fn",
+                                      "0.25",
+                                      "--lambda-over-l",
+                                      "1.5",
+                                      "--max-orbits",
+                                      "2",
+                                      "--json"};
+  const auto six = cli_test::run(with(with(base, {"--model", "6dof"}), {}));
+  ASSERT_EQ(six.exit_code, 0) << six.err;
+  const auto four = cli_test::run(with(with(base, {"--model", "4dof"}), {}));
+  ASSERT_EQ(four.exit_code, 0) << four.err;
+  const json s = json::parse(six.out)["results"], f = json::parse(four.out)["results"];
+  EXPECT_EQ(s["start"].get<std::string>().rfind("the 4-DOF orbit", 0), 0u) << s["start"];
+  const double t6 = s["families"][0]["period_start"], t4 = f["families"][0]["period_start"];
+  std::cout << "[ 6dof bifurcation ] H = 1 m, Fn 0.25: period " << t6 << " s (4-DOF " << t4
+            << " s)\n";
+  EXPECT_NEAR(t6 / t4, 1.0, 1e-3);
+  EXPECT_EQ(s["families"][0]["unstable_start"].get<int>(), 0);
 }

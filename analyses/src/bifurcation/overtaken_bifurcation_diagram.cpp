@@ -7,6 +7,7 @@
 #include "analyses/broaching/overtaken_motion.hpp"
 #include "cont/core/errors.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/models/six_dof.hpp"
 
 namespace analyses {
 
@@ -37,9 +38,9 @@ std::vector<cont::Vec> wave_passages(const cont::PeriodicOrbit& orbit, int posit
   return out;
 }
 
-OvertakenBifurcationDiagram overtaken_bifurcation_diagram(
-    const FourDof& model, double fn, double course, double steepness, int parameter, double from,
-    double to, const OvertakenBifurcationSettings& settings) {
+namespace {
+
+void check_range(int parameter, double from, double to) {
   constexpr const char* kSource = "bifurcation diagram";
   if (parameter != FourDof::kSteepness && parameter != FourDof::kCourse)
     throw cont::InputError(kSource, "parameter", "must be the steepness or the course");
@@ -50,17 +51,23 @@ OvertakenBifurcationDiagram overtaken_bifurcation_diagram(
     throw cont::InputError(kSource, "steepness", "must lie in (0, 1/7)");
   if (parameter == FourDof::kCourse && !(std::abs(lo) < 0.5 * ship::kPi && hi < 0.5 * ship::kPi))
     throw cont::InputError(kSource, "course", "must lie within (-90, 90) deg");
-  if (parameter == FourDof::kSteepness)
-    steepness = from;
-  else
-    course = from;
+}
 
+// The continuation, the switches at period doublings and the section, for any model whose
+// first states are FourDof's (FourDof itself, SixDof) from its start orbit.
+OvertakenBifurcationDiagram diagram_from(const cont::VectorField& model,
+                                         const ship::FourDof& manoeuvring,
+                                         const cont::PeriodicOrbit& start, double fn, double course,
+                                         int parameter, double from, double to,
+                                         const OvertakenBifurcationSettings& settings,
+                                         std::string start_method) {
+  const double lo = std::min(from, to), hi = std::max(from, to);
   OvertakenBifurcationDiagram out;
   out.parameter = parameter;
-  const cont::PeriodicOrbit start =
-      overtaken_orbit(model, fn, course, steepness, settings.mesh, &out.start_method);
-  const double u0 = fn * std::sqrt(ship::kGravity * model.length());
-  const double encounter = model.wavelength() / (model.celerity() - u0 * std::cos(course));
+  out.start_method = std::move(start_method);
+  const double u0 = fn * std::sqrt(ship::kGravity * manoeuvring.length());
+  const double encounter =
+      manoeuvring.wavelength() / (manoeuvring.celerity() - u0 * std::cos(course));
 
   cont::OrbitSettings os;
   os.arclength.parameter_min = lo;
@@ -109,6 +116,32 @@ OvertakenBifurcationDiagram overtaken_bifurcation_diagram(
     }
   }
   return out;
+}
+
+}  // namespace
+
+OvertakenBifurcationDiagram overtaken_bifurcation_diagram(
+    const FourDof& model, double fn, double course, double steepness, int parameter, double from,
+    double to, const OvertakenBifurcationSettings& settings) {
+  check_range(parameter, from, to);
+  (parameter == FourDof::kSteepness ? steepness : course) = from;
+  std::string method;
+  const cont::PeriodicOrbit start =
+      overtaken_orbit(model, fn, course, steepness, settings.mesh, &method);
+  return diagram_from(model, model, start, fn, course, parameter, from, to, settings,
+                      std::move(method));
+}
+
+OvertakenBifurcationDiagram overtaken_bifurcation_diagram(
+    const ship::SixDof& model, double fn, double course, double steepness, int parameter,
+    double from, double to, const OvertakenBifurcationSettings& settings) {
+  check_range(parameter, from, to);
+  (parameter == FourDof::kSteepness ? steepness : course) = from;
+  std::string method;
+  const cont::PeriodicOrbit start =
+      overtaken_orbit(model, fn, course, steepness, settings.mesh, &method);
+  return diagram_from(model, model.manoeuvring(), start, fn, course, parameter, from, to, settings,
+                      std::move(method));
 }
 
 }  // namespace analyses

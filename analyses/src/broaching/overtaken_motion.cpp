@@ -6,6 +6,7 @@
 #include "cont/core/errors.hpp"
 #include "cont/periodic/from_time_series.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/models/six_dof.hpp"
 
 namespace analyses {
 
@@ -60,6 +61,41 @@ cont::PeriodicOrbit overtaken_orbit(const ship::FourDof& model, double fn, doubl
   start.mesh = mesh;
   if (method) *method = "time-domain run, corrected by collocation";
   return cont::periodic_orbit_from_simulation(model, p, x0, start);
+}
+
+cont::PeriodicOrbit overtaken_orbit(const ship::SixDof& model, double fn, double course,
+                                    double steepness, const cont::CollocationMesh& mesh,
+                                    std::string* method) {
+  using ship::SixDof;
+  std::string reduced_method;
+  const cont::PeriodicOrbit reduced =
+      overtaken_orbit(model.manoeuvring(), fn, course, steepness, mesh, &reduced_method);
+  cont::PeriodicOrbit guess = reduced;
+  guess.values.resize(model.dim(), reduced.mesh.points());
+  for (int k = 0; k < reduced.mesh.points(); ++k)
+    guess.values.col(k) = model.state_from(reduced.values.col(k));
+  guess.shift = cont::Vec::Zero(model.dim());
+  guess.shift[SixDof::kPosition] = -1.0;
+  guess.floquet = {};
+  try {
+    cont::PeriodicOrbit corrected = cont::correct_periodic_orbit(model, guess);
+    corrected = cont::correct_periodic_orbit(model, cont::adapt_mesh(corrected));
+    corrected.floquet = cont::floquet_multipliers(model, corrected);
+    if (method)
+      *method = "the 4-DOF orbit (" + reduced_method + "), lifted and corrected by collocation";
+    return corrected;
+  } catch (const cont::NumericalError&) {
+  }
+  const double u0 = fn * std::sqrt(ship::kGravity * model.manoeuvring().length());
+  const double encounter =
+      model.manoeuvring().wavelength() / (model.manoeuvring().celerity() - u0 * std::cos(course));
+  cont::TimeSeriesStartSettings start;
+  start.transient = 100.0 * encounter;
+  start.observation_time = 100.0 * encounter;
+  start.return_tolerance = 1e-4;
+  start.mesh = mesh;
+  if (method) *method = "time-domain run from the lifted 4-DOF orbit, corrected by collocation";
+  return cont::periodic_orbit_from_simulation(model, guess.parameters, guess.values.col(0), start);
 }
 
 OvertakenMotion overtaken_motion(const ship::FourDof& model, double fn, double course,

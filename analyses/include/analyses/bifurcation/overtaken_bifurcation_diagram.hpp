@@ -23,7 +23,8 @@
 
 namespace ship {
 class FourDof;
-}
+class SixDof;
+}  // namespace ship
 
 namespace analyses {
 
@@ -60,6 +61,12 @@ struct OvertakenBifurcationDiagram {
 /// cont::NumericalError if no start orbit is found.
 OvertakenBifurcationDiagram overtaken_bifurcation_diagram(
     const ship::FourDof& model, double fn, double course, double steepness, int parameter,
+    double from, double to, const OvertakenBifurcationSettings& settings = {});
+
+/// The same for the 6-DOF model (its start: overtaken_orbit of overtaken_motion.hpp; the
+/// parameter indices are FourDof's).
+OvertakenBifurcationDiagram overtaken_bifurcation_diagram(
+    const ship::SixDof& model, double fn, double course, double steepness, int parameter,
     double from, double to, const OvertakenBifurcationSettings& settings = {});
 
 /// The wave passages of one orbit (xi_G/lambda = u(0) - k), k = 0 .. m - 1 with m = -shift.

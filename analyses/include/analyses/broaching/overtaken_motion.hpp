@@ -15,7 +15,8 @@
 
 namespace ship {
 class FourDof;
-}
+class SixDof;
+}  // namespace ship
 
 namespace analyses {
 
@@ -35,6 +36,14 @@ struct OvertakenMotion {
 /// multipliers: the start of overtaken_motion (method: how it was found). Throws NumericalError
 /// if neither way finds it (e.g. the ship is captured: fn above the threshold).
 cont::PeriodicOrbit overtaken_orbit(const ship::FourDof& model, double fn, double course,
+                                    double steepness, const cont::CollocationMesh& mesh,
+                                    std::string* method = nullptr);
+
+/// The same for the 6-DOF model: the reduced model's overtaken orbit (model.manoeuvring()),
+/// lifted with heave and trim at their calm-water values and no memory, corrected by
+/// collocation in the whole state (the vertical motion is a damped forced response); where that
+/// fails, the time-domain run of the 6-DOF model from the lifted start.
+cont::PeriodicOrbit overtaken_orbit(const ship::SixDof& model, double fn, double course,
                                     double steepness, const cont::CollocationMesh& mesh,
                                     std::string* method = nullptr);
 
