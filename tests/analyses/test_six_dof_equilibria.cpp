@@ -89,4 +89,34 @@ TEST(SixDofEquilibria, SurfRidingEquilibriaAreFourDofs) {
   }
 }
 
+// The consistency check: with memory off and the reduced model's roll restoring
+// (heave and pitch then only follow: at a fixed point p = q = r = 0 and the trim-dependent
+// inertia terms vanish), the 6-DOF fixed points are FourDof's in all eight of its states, off
+// the symmetry plane too.
+TEST(SixDofEquilibria, WithTheReducedRollRestoringTheFixedPointsAreFourDofs) {
+  const ship::Ship ship = ship::load_ship("a2-purse-seiner");
+  ship::SixDofOptions o;
+  o.memory = false;
+  o.roll_restoring = ship::RollRestoring::ReducedModel;
+  const SixDof six(ship, o);
+  EXPECT_EQ(six.dim(), 12);
+  const FourDof& four = six.manoeuvring();
+  for (const Case c : {Case{-10.0, 0.05, 0.40}, Case{-20.0, 0.04, 0.42}}) {
+    cont::Vec p = four.parameters().defaults();
+    p[FourDof::kFn] = c.fn;
+    p[FourDof::kCourse] = c.course_deg * kPi / 180.0;
+    p[FourDof::kSteepness] = c.steepness;
+    const auto pair = analyses::surf_riding_equilibria(four, p);
+    ASSERT_TRUE(pair && pair->crest && pair->trough);
+    for (const cont::Vec& x4 : {pair->crest->x, pair->trough->x}) {
+      const cont::Vec x6 = cont::find_equilibrium(six, six.state_from(x4), p);
+      const double d = (x6.head(8) - x4).cwiseAbs().maxCoeff();
+      std::cout << "chi_c " << c.course_deg << " deg: phi " << x4[FourDof::kRoll] * 180 / kPi
+                << " deg, chi " << x4[FourDof::kHeading] * 180 / kPi
+                << " deg; max |6-DOF - 4-DOF| over the 8 states " << d << "\n";
+      EXPECT_LT(d, 1e-10);
+    }
+  }
+}
+
 }  // namespace

@@ -50,7 +50,8 @@
 //   the hull below the instantaneous wave surface, at the actual heave, heel and trim
 //   (hydrostatics/wetted_hull_pressure.hpp). K_p replaces FourDof's -W GZ(phi) and its linear
 //   K_w: restoring in roll now varies with heave and trim and along the wave (the mechanism of
-//   pure loss of stability and parametric roll), gravity acts at G.
+//   pure loss of stability and parametric roll), gravity acts at G. (RollRestoring::
+//   ReducedModel keeps FourDof's roll terms instead, for the consistency check below.)
 // - Radiation in heave and pitch: A33, A35 = A53, A55 the infinite-frequency added masses
 //   by strip theory at zero speed, sum of the sections' close-fit values at omega = infinity
 //   (hydro/frank_close_fit.hpp; x from G, vertical motion of a section w - x q, down):
@@ -80,11 +81,19 @@
 
 namespace ship {
 
+/// The roll restoring and wave moment: over the instantaneous wetted hull, or the reduced
+/// model's (FourDof's -W GZ(phi) and linear K_w; heave and pitch keep the wetted hull). With
+/// ReducedModel the fixed points of the two models coincide in FourDof's eight states (at a
+/// fixed point p = q = r = 0, so the trim-dependent inertia terms vanish): the consistency check
+/// of the composition.
+enum class RollRestoring { WettedHull, ReducedModel };
+
 struct SixDofOptions {
   /// The manoeuvring part (lambda/L, rudder limit, lift, roll damping, table grids); its
   /// restoring must be Restoring::CalmWater (roll restoring comes from the wetted hull).
   FourDofOptions manoeuvring;
   bool memory = true;  // heave and pitch memory states (false: A_inf only, no wave damping)
+  RollRestoring roll_restoring = RollRestoring::WettedHull;
   double memory_fit_error = 0.05;  // target of each kernel fit (radiation_memory.hpp)
   int memory_max_order = 8;
   int memory_frequencies = 60;  // samples of the fit, up to the first irregular frequency
@@ -196,8 +205,11 @@ void SixDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
   const double m33 = mass_ + heave_.added_mass_infinity, m55 = iyy_ + pitch_.added_mass_infinity;
   const double det_v = m33 * m55 - a35_ * a35_;
   // Roll and yaw: [I'_xx, (I_yy - I_xx) s2/2; -(I_xx - I_zz) s2/2, I'_zz] (p', r')^T = (K, N)^T.
-  const S k_moment = q4.roll - q4.roll_wave - q4.roll_restoring + hull[3] -
-                     (iyy_ - ixx_) * (s2 * q * pr + c2 * q * r) + iyy_ * r * q;
+  const S roll_hydrostatic = options_.roll_restoring == RollRestoring::WettedHull
+                                 ? S(hull[3] - q4.roll_wave - q4.roll_restoring)
+                                 : S(0.0 * hull[3]);
+  const S k_moment =
+      q4.roll + roll_hydrostatic - (iyy_ - ixx_) * (s2 * q * pr + c2 * q * r) + iyy_ * r * q;
   const S n_moment = q4.yaw - (ixx_ - izz_) * (s2 * q * r - c2 * q * pr);
   const S m44 = ixx_ * ct * ct + iyy_ * st * st + jxx_;
   const S m66 = ixx_ * st * st + izz_ * ct * ct + jzz_;
