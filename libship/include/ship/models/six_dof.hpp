@@ -72,6 +72,9 @@
 // Mirror symmetry: (xi, u, -v, -chi, -r, -phi, -p, -delta, z, w, theta, q, s) with chi_c ->
 // -chi_c maps solutions onto solutions for a port-starboard symmetric hull.
 
+#include <algorithm>
+#include <array>
+#include <type_traits>
 #include <vector>
 
 #include "cont/core/autodiff_vector_field.hpp"
@@ -162,6 +165,14 @@ class SixDof : public cont::AutoDiffVectorField<SixDof> {
   cont::Vec state_from(const cont::Vec& x4) const;
 
  private:
+  // The wetted-hull wrench at (heave, heel, trim, xi_G, heading, amplitude). For AutoDiff
+  // scalars its six-input Jacobian is taken with a fixed six-direction AutoDiff and chained into
+  // the caller's directions: the pressure integral, most of the cost, is then evaluated once
+  // with 6 derivatives instead of once per chunk of the state's directions.
+  template <class S>
+  Wrench6<S> wetted_hull_wrench(const S& heave, const S& heel, const S& trim, const S& xi_g,
+                                const S& heading, const S& amplitude) const;
+
   SixDofOptions options_;
   FourDof manoeuvring_;
   WettedHullPressure pressure_;
@@ -170,6 +181,33 @@ class SixDof : public cont::AutoDiffVectorField<SixDof> {
   double a35_ = 0.0;
   RadiationModel heave_, pitch_;
 };
+
+template <class S>
+Wrench6<S> SixDof::wetted_hull_wrench(const S& heave, const S& heel, const S& trim, const S& xi_g,
+                                      const S& heading, const S& amplitude) const {
+  const double k = manoeuvring_.wave_number();
+  if constexpr (std::is_arithmetic_v<S>) {
+    return pressure_(heave, heel, trim, xi_g, heading, amplitude, k);
+  } else {
+    using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+    const S* in[6] = {&heave, &heel, &trim, &xi_g, &heading, &amplitude};
+    std::array<Inner, 6> a;
+    Eigen::Index width = 0;
+    for (int j = 0; j < 6; ++j) {
+      a[static_cast<std::size_t>(j)] = Inner(in[j]->value(), 6, j);
+      width = std::max(width, in[j]->derivatives().size());
+    }
+    const Wrench6<Inner> w = pressure_(a[0], a[1], a[2], a[3], a[4], a[5], k);
+    Wrench6<S> out;
+    for (std::size_t i = 0; i < 6; ++i) {
+      typename S::DerType d = S::DerType::Zero(width);
+      for (int j = 0; j < 6; ++j)
+        if (in[j]->derivatives().size() == width) d += w[i].derivatives()[j] * in[j]->derivatives();
+      out[i] = S(w[i].value(), d);
+    }
+    return out;
+  }
+}
 
 template <class S>
 void SixDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
@@ -186,8 +224,8 @@ void SixDof::evaluate(double /*t*/, const Eigen::Matrix<S, -1, 1>& x,
   const S& q = x[kPitchRate];
   const double lambda = manoeuvring_.wavelength();
 
-  const Wrench6<S> hull = pressure_(x[kHeave], x[kRoll], theta, S(x[kPosition] * lambda), chi,
-                                    S(0.5 * p[kSteepness] * lambda), manoeuvring_.wave_number());
+  const Wrench6<S> hull = wetted_hull_wrench(x[kHeave], x[kRoll], theta, S(x[kPosition] * lambda),
+                                             chi, S(0.5 * p[kSteepness] * lambda));
 
   // Radiation memory: y = C s, the convolution of the kernel with the velocity.
   const int nh = heave_.memory.order(), np = pitch_.memory.order();
