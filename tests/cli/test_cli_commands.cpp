@@ -51,7 +51,8 @@ TEST(CliModels, ListsTestbedAndShipModels) {
   for (const auto& m : j["testbed_models"]) names.push_back(m["name"]);
   for (const char* n : {"cusp", "ab", "lorenz", "brusselator", "bratu"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-  ASSERT_EQ(j["ship_models"].size(), 2u);
+  ASSERT_EQ(j["ship_models"].size(), 3u);
+  EXPECT_EQ(j["ship_models"][2]["name"], "six-dof");
   const auto& four = j["ship_models"][1];
   EXPECT_EQ(four["name"], "surge-sway-yaw-roll");
   EXPECT_EQ(four["state"], json({"xi_over_lambda", "u", "v", "chi", "r", "phi", "p", "delta"}));
@@ -167,9 +168,14 @@ TEST(CliContinue, FourDofSurfRidingFoldIsSurge1Dofs) {
   const auto surge = fold_of(
       run_json({"continue", "surge-1dof", "--ship", "a2-purse-seiner", "--from", "0.4", "--to",
                 "0.1", "--set", "steepness=0.03", "--set", "lambda_over_l=1.5", "--json"}));
+  // The 6-DOF model's too: heave and trim follow the wave quasi-statically at an equilibrium.
+  const auto six = fold_of(run_json({"continue", "six-dof", "--ship", "a2-purse-seiner", "--from",
+                                     "0.4", "--to", "0.1", "--set", "steepness=0.03", "--json"}));
   ASSERT_EQ(four.size(), 1u);
   ASSERT_EQ(surge.size(), 1u);
+  ASSERT_EQ(six.size(), 1u);
   EXPECT_NEAR(four[0], surge[0], 1e-10);
+  EXPECT_NEAR(six[0], surge[0], 1e-10);
   // Below the fold: bad input, with the range of the surge balance.
   const auto r = cli_test::run({"continue", "surge-sway-yaw-roll", "--ship", "a2-purse-seiner",
                                 "--from", "0.2", "--to", "0.3", "--set", "steepness=0.03"});

@@ -7,8 +7,10 @@
 #include "analyses/models/model_catalogue.hpp"
 #include "analyses/surf_riding/existence.hpp"
 #include "cont/core/errors.hpp"
+#include "cont/equilibrium/equilibrium_continuation.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/models/six_dof.hpp"
 #include "ship/models/surge_1dof.hpp"
 #include "ship/propulsion/calm_water_speed.hpp"
 
@@ -23,6 +25,11 @@ std::vector<ModelInfo> ship_model_catalogue() {
            "surge, sway, yaw and roll in regular following and quartering waves with the "
            "autopilot (seed 002), lambda/L = 1.5 (the `broaching` and `chart` commands take "
            "others); its equilibria are surf-riding",
+           "fn", false, 0, true},
+          {"six-dof",
+           "surge-sway-yaw-roll with heave, pitch, wetted-hull restoring and radiation memory "
+           "(issue 7), lambda/L = 1.5; its equilibria are surf-riding with heave and trim on "
+           "the wave",
            "fn", false, 0, true}};
 }
 
@@ -71,12 +78,20 @@ cont::Vec four_dof_start_state(const cont::VectorField& field, const cont::Vec& 
           " <= fn <= " + format_number(range.celerity));
 }
 
+// The 4-DOF start lifted (heave and trim at their calm values) and corrected by Newton in the
+// whole state: heave and trim settle on their quasi-static values on the wave.
+cont::Vec six_dof_start_state(const cont::VectorField& field, const cont::Vec& p) {
+  const auto& model = dynamic_cast<const ship::SixDof&>(field);
+  return cont::find_equilibrium(model,
+                                model.state_from(four_dof_start_state(model.manoeuvring(), p)), p);
+}
+
 }  // namespace
 
 std::optional<ModelInstance> instantiate_ship_model(std::string_view name, std::string_view ship,
                                                     std::string_view size) {
-  const bool four_dof = name == "surge-sway-yaw-roll";
-  if (name != "surge-1dof" && !four_dof) return std::nullopt;
+  const bool four_dof = name == "surge-sway-yaw-roll", six_dof = name == "six-dof";
+  if (name != "surge-1dof" && !four_dof && !six_dof) return std::nullopt;
   const std::string model_name(name);
   if (ship.empty())
     throw cont::InputError("--ship", "missing",
@@ -88,6 +103,9 @@ std::optional<ModelInstance> instantiate_ship_model(std::string_view name, std::
   if (four_dof) {
     instance.field = std::make_unique<ship::FourDof>(*instance.ship_definition);
     instance.start_state = four_dof_start_state;
+  } else if (six_dof) {
+    instance.field = std::make_unique<ship::SixDof>(*instance.ship_definition);
+    instance.start_state = six_dof_start_state;
   } else {
     instance.field = std::make_unique<ship::Surge1Dof>(*instance.ship_definition);
     instance.start_state = surge_start_state;
@@ -97,7 +115,7 @@ std::optional<ModelInstance> instantiate_ship_model(std::string_view name, std::
   // The propeller must reach every Froude number of the continuation (propeller.max_rate):
   // libship's conversion throws the InputError that names the highest reachable Fn.
   instance.check_parameter = [s = instance.ship_definition](int index, double value) {
-    if (index == 0) ship::propeller_rate_for_froude_number(*s, value);  // fn, both models
+    if (index == 0) ship::propeller_rate_for_froude_number(*s, value);  // fn, every model
   };
   return instance;
 }
