@@ -18,6 +18,7 @@
 #include "common.hpp"
 #include "cont/core/errors.hpp"
 #include "ship/definition/ship_file.hpp"
+#include "ship/hydrostatics/intact_stability.hpp"
 #include "ship/hydrostatics/ship_hydrostatics.hpp"
 
 namespace capsize_cli {
@@ -33,40 +34,55 @@ struct Curve {
   double gm = 0.0;
 };
 
-// Largest GZ, its heel, the angle of vanishing stability (first sign change after the maximum,
-// linear interpolation) and the area under GZ up to 30 and 40 deg (trapezoid on the grid).
+// Largest GZ, its heel, the angle of vanishing stability (NaN if the curve stays positive) and
+// the areas under GZ to 30 and 40 deg (NaN if the curve stops short), from
+// ship::righting_lever_properties.
 struct CurveSummary {
   double gz_max = 0.0, heel_max = 0.0, vanishing = std::numeric_limits<double>::quiet_NaN();
   double area30 = std::numeric_limits<double>::quiet_NaN(), area40 = area30;
 };
 
-CurveSummary summarise(const std::vector<ship::RightingLeverPoint>& p) {
+CurveSummary summarise(const std::vector<ship::RightingLeverPoint>& p, double gm) {
+  const ship::RightingLeverProperties q = ship::righting_lever_properties(p, gm);
   CurveSummary s;
-  double area = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p[i].gz > s.gz_max) {
-      s.gz_max = p[i].gz;
-      s.heel_max = p[i].heel;
-    }
-    if (i > 0) {
-      const double a = p[i - 1].heel, b = p[i].heel;
-      for (const auto& [limit, target] :
-           {std::pair{30.0 * kDeg, &s.area30}, std::pair{40.0 * kDeg, &s.area40}})
-        if (a < limit && b >= limit - 1e-12) {
-          const double t = (limit - a) / (b - a);
-          *target = area +
-                    0.5 * (limit - a) * (p[i - 1].gz + (p[i - 1].gz + t * (p[i].gz - p[i - 1].gz)));
-        }
-      area += 0.5 * (b - a) * (p[i - 1].gz + p[i].gz);
-    }
-  }
-  for (std::size_t i = 1; i < p.size(); ++i)
-    if (p[i - 1].heel >= s.heel_max && p[i - 1].gz > 0.0 && p[i].gz <= 0.0) {
-      s.vanishing =
-          p[i - 1].heel + (p[i].heel - p[i - 1].heel) * p[i - 1].gz / (p[i - 1].gz - p[i].gz);
-      break;
-    }
+  s.gz_max = q.gz_max;
+  s.heel_max = q.heel_of_gz_max;
+  if (p.back().gz <= 0.0 || q.vanishing_angle < p.back().heel) s.vanishing = q.vanishing_angle;
+  if (p.back().heel >= 30.0 * kDeg - 1e-12) s.area30 = q.area_to_30;
+  if (p.back().heel >= 40.0 * kDeg - 1e-12) s.area40 = q.area_to_40;
   return s;
+}
+
+// The criteria's requirements at the ship's KG and its limiting KG, as JSON.
+nlohmann::json criteria_json(const ship::Ship& s, const ship::ShipHydrostatics& hs,
+                             const ship::RightingLeverProperties& gz,
+                             ship::StabilityCriteria criteria) {
+  const auto requirements = ship::stability_criterion(s, hs, criteria)(gz, hs.loading().kg);
+  nlohmann::json list = nlohmann::json::array();
+  bool met = true;
+  for (const auto& r : requirements) {
+    list.push_back(
+        {{"clause", r.clause}, {"value", r.value}, {"minimum", r.minimum}, {"met", r.met()}});
+    met = met && r.met();
+  }
+  nlohmann::json j{{"met", met}, {"requirements", list}};
+  try {
+    const ship::LimitingKg limit = ship::limiting_kg(s, hs, criteria);
+    j["limiting_kg"] = limit.kg;
+    j["limiting_gm"] = limit.gm0;
+    j["governing"] = limit.governing;
+  } catch (const cont::NumericalError& e) {
+    j["limiting_kg"] = nullptr;
+    j["limiting_kg_error"] = e.what();
+  }
+  if (criteria == ship::StabilityCriteria::ContainerShip) {
+    const ship::FormFactorParticulars f = ship::form_factor_particulars(s, hs);
+    j["form_factor"] = ship::container_form_factor(f, hs.loading().kg);
+    j["form_factor_particulars"] = {{"draught", f.draught}, {"depth", f.depth},
+                                    {"breadth", f.breadth}, {"length", f.length},
+                                    {"block", f.block},     {"waterplane", f.waterplane}};
+  }
+  return j;
 }
 
 class ShipHydrostaticsCommand : public Command {
@@ -204,7 +220,7 @@ class ShipHydrostaticsCommand : public Command {
                        {"lcf", u.lcf},
                        {"lcb", u.lcb}}}};
     for (const Curve& c : curves) {
-      const CurveSummary m = summarise(c.points);
+      const CurveSummary m = summarise(c.points, c.gm);
       nlohmann::json cj{
           {"gm", c.gm},
           {"gz_max", m.gz_max},
@@ -218,6 +234,17 @@ class ShipHydrostaticsCommand : public Command {
       if (c.name != "calm") cj["xi_g"] = c.xi_g;
       j["gz"][c.name] = cj;
     }
+    // Criteria on the calm-water curve at 1-deg steps to 180 deg (the IS Code's grid need not be
+    // the plotted one).
+    std::vector<double> heels;
+    for (int i = 0; i <= 180; ++i) heels.push_back(i * kDeg);
+    const ship::RightingLeverProperties gz =
+        ship::righting_lever_properties(hs.righting_levers(heels), curves.front().gm);
+    j["intact_stability"] = {
+        {"flooding_angle", "the angle of vanishing stability (no openings in the ship file)"},
+        {"vanishing_angle_deg", gz.vanishing_angle / kDeg},
+        {"general", criteria_json(s, hs, gz, ship::StabilityCriteria::General)},
+        {"container_ship", criteria_json(s, hs, gz, ship::StabilityCriteria::ContainerShip)}};
     if (wave)
       j["wave"] = {{"lambda_over_l", lambda_over_l_},
                    {"steepness", steepness_},
@@ -342,6 +369,19 @@ class ShipHydrostaticsCommand : public Command {
       else
         o << g["vanishing_angle_deg"].get<double>() << " deg";
       o << std::setprecision(3) << '\n';
+    }
+    for (const auto& [key, title] :
+         {std::pair{"general", "IS Code 2008 A 2.2 (general criteria)"},
+          std::pair{"container_ship", "IS Code 2008 B 2.3 (container ships > 100 m)"}}) {
+      const auto& c = r["intact_stability"][key];
+      o << "  " << title << ": " << (c["met"].get<bool>() ? "met" : "NOT met");
+      if (c.contains("form_factor")) o << " (C = " << c["form_factor"].get<double>() << ")";
+      if (c["limiting_kg"].is_null())
+        o << "; limiting KG not found: " << c["limiting_kg_error"].get<std::string>() << '\n';
+      else
+        o << "; limiting KG " << c["limiting_kg"].get<double>() << " m (GM "
+          << c["limiting_gm"].get<double>() << " m), set by " << c["governing"].get<std::string>()
+          << '\n';
     }
     os << o.str();
   }
