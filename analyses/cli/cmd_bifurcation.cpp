@@ -40,6 +40,7 @@ class BifurcationCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
+    loading_.add_to(app);
     app.add_option("--model", model_,
                    "4dof (the surge-sway-yaw-roll model) or 6dof (with heave, pitch and memory)")
         ->required();
@@ -70,7 +71,7 @@ class BifurcationCommand : public Command {
         heading_deg_.empty() ? 0.0 : analyses::parse_number(heading_deg_, "--heading-deg");
     if (!(std::abs(heading_deg) < 90.0))
       throw cont::InputError("--heading-deg", heading_deg_, "must lie within (-90, 90)");
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     const double lambda = lambda_over_l * ship.length();
 
     int parameter = 0;
@@ -245,6 +246,7 @@ class BifurcationCommand : public Command {
   }
 
  private:
+  LoadingFlags loading_;
   std::string ship_, model_, param_, from_, to_, fn_, lambda_over_l_, heading_deg_, steepness_,
       max_orbits_;
   FourDofModelFlags model_flags_;

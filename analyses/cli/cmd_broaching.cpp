@@ -52,6 +52,7 @@ class BroachingCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
+    loading_.add_to(app);
     app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp")->required();
     app.add_option("--steepness", steepness_, "Wave steepness H/lambda")->required();
     app.add_option("--heading-deg", heading_deg_, "Autopilot course chi_c [deg], + starboard")
@@ -110,7 +111,7 @@ class BroachingCommand : public Command {
     std::unique_ptr<analyses::OutputDirectory> out;
     if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
 
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     ship::FourDofOptions options;
     options.lambda_over_l = lambda_over_l;
     model_flags_.apply(steepness, options);
@@ -318,7 +319,7 @@ class BroachingCommand : public Command {
                                "must be in (0, 1/7) (1/7: the breaking limit of a regular wave)");
     std::unique_ptr<analyses::OutputDirectory> out;
     if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     ship::FourDofOptions options;
     options.lambda_over_l = lambda_over_l;
     model_flags_.apply(
@@ -441,7 +442,7 @@ class BroachingCommand : public Command {
           analyses::parse_integer(max_evaluations_, "--max-evaluations", 1, 100000);
     std::unique_ptr<analyses::OutputDirectory> out;
     if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     const analyses::WorstCase w = analyses::worst_broaching_condition(ship, steepness, settings);
     const analyses::BroachingThreshold& t = w.threshold;
     const nlohmann::json inputs{{"ship", ship.name()},
@@ -491,6 +492,7 @@ class BroachingCommand : public Command {
   }
 
   std::string certificate_radius_;
+  LoadingFlags loading_;
   std::string ship_, lambda_over_l_, steepness_, heading_deg_, max_time_, max_evaluations_,
       overtaken_fn_;
   bool manifolds_ = false, worst_case_ = false, arclength_ = false;

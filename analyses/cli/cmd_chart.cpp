@@ -45,6 +45,7 @@ class ChartCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
+    loading_.add_to(app);
     app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp")->required();
     app.add_option("--steepness", steepness_, "Wave steepness H/lambda")->required();
     app.add_option("--heading-deg", heading_text_, "Autopilot courses A:B:D [deg], + starboard")
@@ -88,7 +89,7 @@ class ChartCommand : public Command {
     std::unique_ptr<analyses::OutputDirectory> out;
     if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
 
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     ship::FourDofOptions options;
     options.lambda_over_l = lambda_over_l;
     model_flags_.apply(steepness, options);
@@ -346,6 +347,7 @@ class ChartCommand : public Command {
   }
 
   FourDofModelFlags model_flags_;
+  LoadingFlags loading_;
   std::string ship_, lambda_over_l_, steepness_, heading_text_, fn_text_, threads_,
       method_ = "continuation", t_end_;
   OutputOptions output_;

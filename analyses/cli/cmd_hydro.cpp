@@ -37,6 +37,7 @@ class HydroCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Built-in ship name or ship file (TOML)")->required();
+    loading_.add_to(app);
     app.add_option("--fn", fn_, "Froude number of the forward speed U / sqrt(g L)")
         ->default_val(0.0);
     app.add_option("--omega-nd", omega_text_,
@@ -66,7 +67,7 @@ class HydroCommand : public Command {
     for (double w : omegas.values)
       if (!(w > 0.0))
         throw cont::InputError("--omega-nd", number_text(w), "frequencies must be positive");
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     std::unique_ptr<analyses::OutputDirectory> out;
     if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
 
@@ -267,6 +268,7 @@ class HydroCommand : public Command {
     out.commit();
   }
 
+  LoadingFlags loading_;
   std::string ship_, omega_text_ = "1:8:0.25", sections_ = "close-fit";
   double fn_ = 0.0;
   int strips_ = 20, segments_ = 12;

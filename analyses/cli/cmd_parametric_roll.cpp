@@ -77,6 +77,7 @@ class ParametricRollCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Built-in ship name or ship file (TOML)")->required();
+    loading_.add_to(app);
     app.add_flag("--chart", chart_,
                  "Write the three charts: stability chart, steady amplitude, amplitude map");
     tuning_option_ =
@@ -182,7 +183,7 @@ class ParametricRollCommand : public Command {
                              "(lambda = L/2, L/3, ...)");
     const int threads = analyses::parse_integer(threads_text_, "--threads", 1, 64);
 
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     const ship::RollCoefficients coeffs = ship::roll_coefficients(ship, in);
 
     std::unique_ptr<analyses::OutputDirectory> out;
@@ -538,6 +539,7 @@ class ParametricRollCommand : public Command {
     return kExitNumericalError;
   }
 
+  LoadingFlags loading_;
   std::string ship_, tuning_text_, roll_period_text_, extinction_a_text_, extinction_b_text_,
       extinction_b_deg_text_, gm_text_, gz_cubic_text_;
   std::string ratio_text_ = "0.4:3.0:0.01", gm_range_text_ = "0:1:0.005",

@@ -43,6 +43,7 @@ class RiskCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
+    loading_.add_to(app);
     app.add_option("--model", model_, "4dof or 6dof")->required();
     app.add_option("--fn", fn_, "Nominal Froude number of the propeller rate")->required();
     app.add_option("--heading-deg", heading_deg_,
@@ -125,6 +126,7 @@ class RiskCommand : public Command {
             {"upper", e.upper}};
   }
 
+  LoadingFlags loading_;
   std::string ship_, model_, fn_, heading_deg_, exposure_, runs_, seed0_, confidence_,
       lambda_over_l_, steepness_, phi_max_deg_, broaching_deg_, roll_damping_, rtol_, atol_,
       threads_, checkpoint_, integral_gain_;
@@ -190,7 +192,7 @@ int RiskCommand::run(const Invocation& invocation) {
   std::unique_ptr<analyses::OutputDirectory> out;
   if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
 
-  const ship::Ship ship = ship::load_ship(ship_);
+  const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
   try {
     ship::propeller_rate_for_froude_number(ship, settings.fn);
   } catch (const cont::InputError& e) {
@@ -248,7 +250,8 @@ int RiskCommand::run(const Invocation& invocation) {
                         {"broaching_deg", settings.run.broaching_heading / kDeg},
                         {"rtol", settings.run.integrator.rtol},
                         {"atol", settings.run.integrator.atol},
-                        {"autopilot_integral_gain", settings.model.integral_gain}};
+                        {"autopilot_integral_gain", settings.model.integral_gain},
+                        {"kg", ship.loading().kg}};
   if (settings.model.roll_damping) inputs["roll_damping"] = roll_damping_;
 
   std::vector<analyses::RiskRun> results(static_cast<std::size_t>(runs));

@@ -84,6 +84,7 @@ class ShipCommand : public Command {
     app.require_subcommand(1);
     check_ = app.add_subcommand("check", "Validate a ship and print particulars and provenance");
     check_->add_option("SHIP", ship_, "Built-in ship name or ship file (TOML)")->required();
+    loading_.add_to(*check_);
     check_->add_flag("--json", json_, "Print the ship as one JSON object on stdout");
     hydrostatics_app_ = app.add_subcommand(
         "hydrostatics", "Hydrostatics and GZ curves in calm water and on a wave (tables, PNG)");
@@ -92,7 +93,7 @@ class ShipCommand : public Command {
 
   int run(const Invocation& invocation) override {
     if (hydrostatics_app_->parsed()) return hydrostatics_->run(invocation);
-    const ship::Ship s = ship::load_ship(ship_);
+    const ship::Ship s = ship::load_ship(ship_, loading_.loading());
     if (json_) {
       nlohmann::json coefficients = nlohmann::json::array();
       for (const auto& c : s.coefficients()) coefficients.push_back(coefficient_json(c));
@@ -116,6 +117,7 @@ class ShipCommand : public Command {
   CLI::App* check_ = nullptr;
   CLI::App* hydrostatics_app_ = nullptr;
   std::unique_ptr<Command> hydrostatics_ = make_ship_hydrostatics_command();
+  LoadingFlags loading_;
   std::string ship_;
   bool json_ = false;
 };

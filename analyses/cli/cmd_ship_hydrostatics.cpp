@@ -89,6 +89,7 @@ class ShipHydrostaticsCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Built-in ship name or ship file (TOML)")->required();
+    loading_.add_to(app);
     app.add_option("--lambda-over-l", lambda_over_l_,
                    "Wavelength / L_bp of the wave (with --steepness)");
     app.add_option("--steepness", steepness_, "Wave steepness H/lambda (with --lambda-over-l)");
@@ -111,7 +112,7 @@ class ShipHydrostaticsCommand : public Command {
   int run(const Invocation& invocation) override {
     analyses::Stopwatch clock;
     check_flags();
-    const ship::Ship s = ship::load_ship(ship_);
+    const ship::Ship s = ship::load_ship(ship_, loading_.loading());
     ship::EquilibriumOptions eq;
     eq.model = smith_ ? ship::RestoringModel::FroudeKrylov : ship::RestoringModel::Buoyancy;
     const ship::ShipHydrostatics hs(s, {}, eq);
@@ -379,13 +380,15 @@ class ShipHydrostaticsCommand : public Command {
       if (c["limiting_kg"].is_null())
         o << "; limiting KG not found: " << c["limiting_kg_error"].get<std::string>() << '\n';
       else
-        o << "; limiting KG " << c["limiting_kg"].get<double>() << " m (GM "
-          << c["limiting_gm"].get<double>() << " m), set by " << c["governing"].get<std::string>()
-          << '\n';
+        // Rounded down to the millimetre, so that --kg with the printed value meets the criteria.
+        o << "; limiting KG " << std::floor(c["limiting_kg"].get<double>() * 1e3) / 1e3 << " m (GM "
+          << std::ceil(c["limiting_gm"].get<double>() * 1e3) / 1e3 << " m), set by "
+          << c["governing"].get<std::string>() << '\n';
     }
     os << o.str();
   }
 
+  LoadingFlags loading_;
   std::string ship_;
   double lambda_over_l_ = 0.0, steepness_ = 0.0, heading_deg_ = 0.0;
   double heel_max_deg_ = 180.0, heel_step_deg_ = 2.5;

@@ -51,6 +51,7 @@ class SimulateCommand : public Command {
     app.add_option("MODEL", model_,
                    "Built-in model (see `capsize models`), or the SHIP with --model 4dof")
         ->required();
+    loading_.add_to(app);
     app.add_option("--model", ship_model_,
                    "4dof or 6dof: the positional argument is a ship (see below)");
     app.add_option("--fn", fn_, "4dof: nominal Froude number of the propeller rate");
@@ -287,6 +288,7 @@ class SimulateCommand : public Command {
     return {{"names", names}, {"periodic_coordinates", periodic}};
   }
 
+  LoadingFlags loading_;
   std::string model_, ship_, size_, x0_, t0_, t_end_, dt_, method_, rtol_, atol_, max_steps_;
   std::string ship_model_, fn_, heading_deg_, lambda_over_l_, steepness_, xi0_, phi_max_deg_,
       broaching_deg_, roll_damping_;
@@ -337,7 +339,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
   const double heading_deg = analyses::parse_number(heading_deg_, "--heading-deg");
   if (!(std::abs(heading_deg) <= 180.0))
     throw cont::InputError("--heading-deg", heading_deg_, "must be in [-180, 180]");
-  const ship::Ship ship = ship::load_ship(model_);
+  const ship::Ship ship = ship::load_ship(model_, loading_.loading());
   const double lambda_over_l = lambda_over_l_.empty() ? sea_.peak_wavelength() / ship.length()
                                                       : positive(lambda_over_l_, "--lambda-over-l");
   const double steepness =
@@ -485,6 +487,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     max_deviation = std::max(max_deviation, std::abs(x[FourDof::kHeading] - p[FourDof::kCourse]));
   }
   nlohmann::json inputs{{"ship", ship.name()},
+                        {"kg", ship.loading().kg},
                         {"model", field.name()},
                         {"fn", fn},
                         {"heading_deg", heading_deg},

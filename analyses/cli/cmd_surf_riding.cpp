@@ -76,6 +76,7 @@ class SurfRidingCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Built-in ship name or ship file (TOML)")->required();
+    loading_.add_to(app);
     app.add_option("--lambda-over-l", lambda_text_,
                    "Wavelength to ship length ratio: a number or first:last:step")
         ->required();
@@ -109,7 +110,7 @@ class SurfRidingCommand : public Command {
     for (double r : lambdas.values) analyses::check_lambda_over_l(r, "--lambda-over-l");
     for (double s : steepness.values)
       analyses::check_steepness(s, "--steepness", steepness.size() > 1);
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
 
     std::unique_ptr<analyses::OutputDirectory> out;
     if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
@@ -753,6 +754,7 @@ class SurfRidingCommand : public Command {
       os << "use --out DIR for the CSV, JSON and chart, or --json for every value\n";
   }
 
+  LoadingFlags loading_;
   std::string ship_, lambda_text_, steepness_text_, method_ = "melnikov";
   int threads_ = 0;
   std::string checkpoint_;

@@ -99,6 +99,7 @@ class SweepCommand : public Command {
  public:
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
+    loading_.add_to(app);
     app.add_option("--model", model_, "4dof or 6dof")->required();
     app.add_option("--fn", fn_, "Nominal Froude number of the propeller rate")->required();
     app.add_option("--heights", heights_, "Wave heights H [m]: a value or first:last:step")
@@ -182,7 +183,7 @@ class SweepCommand : public Command {
     }
     settings.threads =
         threads_.empty() ? 1 : analyses::parse_integer(threads_, "--threads", 0, 1024);
-    const ship::Ship ship = ship::load_ship(ship_);
+    const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     try {
       ship::propeller_rate_for_froude_number(ship, settings.fn);
     } catch (const cont::InputError& e) {
@@ -207,6 +208,7 @@ class SweepCommand : public Command {
     const nlohmann::json inputs{
         {"autopilot_integral_gain", settings.options.integral_gain},
         {"ship", ship.name()},
+        {"kg", ship.loading().kg},
         {"model", model_},
         {"forces", model_flags_.describe()},
         {"fn", settings.fn},
@@ -350,6 +352,7 @@ class SweepCommand : public Command {
   }
 
  private:
+  LoadingFlags loading_;
   std::string ship_, model_, fn_, heights_, period_law_, lambda_over_l_, heading_deg_, transient_,
       window_, dt_, roll0_deg_, tolerance_deg_, phi_max_deg_, threads_, checkpoint_;
   FourDofModelFlags model_flags_;

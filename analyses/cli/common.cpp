@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <ostream>
+#include <tuple>
 
 #include "analyses/io/csv.hpp"
 #include "analyses/io/value_range.hpp"
@@ -186,6 +187,26 @@ nlohmann::json SeaFlags::describe() const {
           {"components", o.components},
           {"frequency_spacing", "equal energy"},
           {"seed", o.seed}};
+}
+
+void LoadingFlags::add_to(CLI::App& app) {
+  app.add_option("--kg", kg,
+                 "Load the ship with G this high above the keel [m] instead of the file's KG/GM");
+  app.add_option("--gm", gm, "Load the ship at this metacentric height [m] instead of the file's");
+}
+
+ship::LoadingOverride LoadingFlags::loading() const {
+  if (!kg.empty() && !gm.empty())
+    throw cont::InputError("--kg", kg, "give either --kg or --gm, not both");
+  ship::LoadingOverride out;
+  for (const auto& [flag, text, target] :
+       {std::tuple{"--kg", &kg, &out.kg}, std::tuple{"--gm", &gm, &out.gm}}) {
+    if (text->empty()) continue;
+    const double v = analyses::parse_number(*text, flag);
+    if (!(v > 0.0 && v < 100.0)) throw cont::InputError(flag, *text, "must lie in (0, 100) m");
+    *target = v;
+  }
+  return out;
 }
 
 }  // namespace capsize_cli

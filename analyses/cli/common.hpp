@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "ship/definition/ship_file.hpp"
 #include "ship/waves/irregular_wave.hpp"
 
 namespace ship {
@@ -95,6 +96,17 @@ struct SeaFlags {
   /// The peak period's deep-water wavelength [m].
   double peak_wavelength() const;
   nlohmann::json describe() const;
+};
+
+/// --kg [m] or --gm [m]: load the ship with G elsewhere than its file says, e.g. at a limiting KG
+/// that `capsize ship hydrostatics` prints (ship/definition/ship_file.hpp, LoadingOverride).
+struct LoadingFlags {
+  std::string kg, gm;
+
+  void add_to(CLI::App& app);
+  /// Throws cont::InputError(flag, value, reason) for both flags, a non-number or a value
+  /// outside (0, 100) m.
+  ship::LoadingOverride loading() const;
 };
 
 }  // namespace capsize_cli

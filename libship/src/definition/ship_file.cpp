@@ -35,9 +35,26 @@ struct ResistanceOptions {
   int degree = kDefaultFitDegree;
 };
 
+// particulars.kg or .gm of the override replaces both of the file's, with its [sources] note.
+void apply_loading_override(toml::table& root, const LoadingOverride& loading) {
+  toml::table* particulars = root["particulars"].as_table();
+  if (!particulars) return;  // the reader reports the missing table
+  particulars->erase("kg");
+  particulars->erase("gm");
+  const char* key = loading.kg ? "kg" : "gm";
+  particulars->insert_or_assign(key, loading.kg ? *loading.kg : *loading.gm);
+  if (!root["sources"].as_table()) root.insert_or_assign("sources", toml::table{});
+  toml::table& sources = *root["sources"].as_table();
+  sources.erase("particulars.kg");
+  sources.erase("particulars.gm");
+  sources.insert_or_assign(std::string("particulars.") + key,
+                           std::string("loading set from outside the ship file (--") + key + ")");
+}
+
 }  // namespace
 
-Ship parse_ship(std::string_view toml_text, std::string_view source_view) {
+Ship parse_ship(std::string_view toml_text, std::string_view source_view,
+                const LoadingOverride& loading) {
   const std::string source(source_view);
   toml::table root_table;
   try {
@@ -48,6 +65,7 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view) {
         source, "line " + std::to_string(where.line) + ", column " + std::to_string(where.column),
         "not valid TOML: " + std::string(e.description()));
   }
+  if (!loading.empty()) apply_loading_override(root_table, loading);
   const TomlTable root(
       root_table, "", source,
       {"name", "description", "water", "particulars", "hull", "resistance", "propeller",
@@ -520,9 +538,9 @@ std::optional<std::string_view> builtin_ship_text(std::string_view name) {
   return std::nullopt;
 }
 
-Ship load_ship(std::string_view name_or_path) {
+Ship load_ship(std::string_view name_or_path, const LoadingOverride& loading) {
   if (auto text = builtin_ship_text(name_or_path))
-    return parse_ship(*text, "builtin:" + std::string(name_or_path));
+    return parse_ship(*text, "builtin:" + std::string(name_or_path), loading);
   const std::string path(name_or_path);
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -534,7 +552,7 @@ Ship load_ship(std::string_view name_or_path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_ship(text.str(), path);
+  return parse_ship(text.str(), path, loading);
 }
 
 }  // namespace ship
