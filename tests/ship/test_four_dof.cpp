@@ -16,6 +16,7 @@
 #include "cont/core/errors.hpp"
 #include "cont/core/finite_difference.hpp"
 #include "cont/equilibrium/equilibrium_problem.hpp"
+#include "cont/integrate/integrator.hpp"
 #include "cont/newton/newton.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/hull/lewis_section.hpp"
@@ -833,4 +834,156 @@ TEST(FourDofPid, JacobianSymmetryAndNoSteadyHeadingError) {
   EXPECT_GT(std::abs(error_pd), 1e-3);
   EXPECT_LT(std::abs(error_pid), 1e-3 * std::abs(error_pd));
   EXPECT_LT(pid(0.0, xi, params(pid, fn, course, steepness)).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+namespace {
+
+// The yaw-restrained variants of the test models (FourDofOptions::yaw_fixed; seed 000 sec. 6b).
+std::unique_ptr<FourDof> fixed_yaw_model(ship::RudderMode rudder, double integral_gain) {
+  ship::FourDofOptions o;
+  o.lambda_over_l = kLambdaOverL;
+  o.righting_lever_heels = 36;
+  o.wave_force_headings = 36;
+  o.rudder = rudder;
+  o.integral_gain = integral_gain;
+  o.yaw_fixed = true;
+  return std::make_unique<FourDof>(models().ship, o);
+}
+
+cont::Vec fixed_yaw_state(const FourDof& model, std::mt19937& rng) {
+  cont::Vec x = cont::Vec::Zero(model.dim());
+  x.head(model.frozen_rudder() ? 7 : 8) =
+      random_state(model.frozen_rudder() ? *models().frozen() : *models().smooth(), rng);
+  if (model.pid()) x[FourDof::kHeadingErrorIntegral] = 1.5;
+  return x;
+}
+
+}  // namespace
+
+// Yaw fixed: the Jacobian is still exact (the held rows are zero), for the autopilot, frozen and
+// PID variants, and the mirror symmetry still holds.
+TEST(FourDofFixedYaw, JacobianMatchesFiniteDifferencesAndMirrorSymmetry) {
+  std::mt19937 rng(17);
+  double worst = 0.0;
+  for (const auto& [rudder, gain] :
+       {std::pair{ship::RudderMode::Autopilot, 0.0}, std::pair{ship::RudderMode::Frozen, 0.0},
+        std::pair{ship::RudderMode::Autopilot, 0.05}}) {
+    const std::unique_ptr<FourDof> model = fixed_yaw_model(rudder, gain);
+    ASSERT_TRUE(model->yaw_fixed());
+    EXPECT_EQ(model->dim(), model->frozen_rudder() ? 7 : (gain > 0.0 ? 9 : 8));  // unchanged
+    for (int trial = 0; trial < 3; ++trial) {
+      const cont::Vec x = fixed_yaw_state(*model, rng);
+      const cont::Vec p = params(*model, 0.35 + 0.02 * trial, -0.2, kSteepness, 0.1);
+      cont::Mat fx, fp, fx_fd, fp_fd;
+      model->jacobian(0.0, x, p, fx, &fp);
+      cont::finite_difference_jacobian(*model, 0.0, x, p, fx_fd, &fp_fd);
+      for (int j = 0; j < fx.cols(); ++j) {
+        const double scale = std::max(fx.col(j).cwiseAbs().maxCoeff(), 1e-300);
+        const double err = (fx.col(j) - fx_fd.col(j)).cwiseAbs().maxCoeff() / scale;
+        worst = std::max(worst, err);
+        EXPECT_LT(err, 1e-6) << "column " << j;
+      }
+      for (int j = 0; j < fp.cols(); ++j) {
+        const double scale = fp.col(j).cwiseAbs().maxCoeff();
+        if (scale == 0.0) continue;
+        EXPECT_LT((fp.col(j) - fp_fd.col(j)).cwiseAbs().maxCoeff() / scale, 1e-6)
+            << "parameter " << j;
+      }
+      // The held rows are exactly zero in the AutoDiff Jacobian.
+      for (int i : {FourDof::kHeading, FourDof::kYawRate})
+        EXPECT_EQ(fx.row(i).cwiseAbs().maxCoeff(), 0.0) << "row " << i;
+      if (!model->frozen_rudder()) {
+        EXPECT_EQ(fx.row(FourDof::kRudder).cwiseAbs().maxCoeff(), 0.0);
+      }
+      // Mirror (FourDof, the integral odd like the heading error).
+      const auto mirror = [&](const cont::Vec& v) {
+        cont::Vec m = v;
+        m.head(model->frozen_rudder() ? 7 : 8) =
+            mirror_state(model->frozen_rudder() ? *models().frozen() : *models().smooth(),
+                         v.head(model->frozen_rudder() ? 7 : 8));
+        if (model->pid()) m[8] = -v[8];
+        return m;
+      };
+      const cont::Vec f = (*model)(0.0, x, p);
+      const cont::Vec fm = (*model)(0.0, mirror(x), mirror_parameters(*model, p));
+      EXPECT_LT((fm - mirror(f)).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + f.cwiseAbs().maxCoeff()));
+    }
+  }
+  std::cout << "[ FourDof  ] yaw fixed, AutoDiff vs central differences: worst relative column "
+               "error "
+            << worst << '\n';
+}
+
+// The restraint holds chi, r, delta and I (rates exactly 0 at any state); at r = 0 (the
+// restrained ship's yaw rate) surge, sway and roll are the free model's at the same state.
+TEST(FourDofFixedYaw, HeldRatesAndTheFreeModelsSurgeSwayAndRoll) {
+  std::mt19937 rng(23);
+  const std::unique_ptr<FourDof> fixed = fixed_yaw_model(ship::RudderMode::Autopilot, 0.0);
+  const std::unique_ptr<FourDof> frozen = fixed_yaw_model(ship::RudderMode::Frozen, 0.0);
+  for (const auto& [model, free] :
+       {std::pair{fixed.get(), models().smooth()}, std::pair{frozen.get(), models().frozen()}})
+    for (int trial = 0; trial < 4; ++trial) {
+      cont::Vec x = random_state(*free, rng);
+      const cont::Vec p = params(*model, 0.33, 0.4, 0.04, -0.15);
+      const cont::Vec f = (*model)(0.0, x, p);
+      EXPECT_EQ(f[FourDof::kHeading], 0.0);
+      EXPECT_EQ(f[FourDof::kYawRate], 0.0);
+      if (!model->frozen_rudder()) {
+        EXPECT_EQ(f[FourDof::kRudder], 0.0);
+      }
+      x[FourDof::kYawRate] = 0.0;
+      const cont::Vec g = (*model)(0.0, x, p), h = (*free)(0.0, x, p);
+      EXPECT_NE(h[FourDof::kYawRate], 0.0);  // the free ship would turn
+      for (int i : {FourDof::kPosition, FourDof::kSurge, FourDof::kSway, FourDof::kRoll,
+                    FourDof::kRollRate})
+        EXPECT_EQ(g[i], h[i]) << "component " << i;  // the same forces, to the last bit
+    }
+  // PID: the integral is held too.
+  const std::unique_ptr<FourDof> pid = fixed_yaw_model(ship::RudderMode::Autopilot, 0.05);
+  const cont::Vec x = fixed_yaw_state(*pid, rng);
+  const cont::Vec f = (*pid)(0.0, x, params(*pid, 0.33, 0.4, 0.04));
+  EXPECT_EQ(f[FourDof::kRudder], 0.0);
+  EXPECT_EQ(f[FourDof::kHeadingErrorIntegral], 0.0);
+}
+
+// In quartering regular waves (chi_c = 30 deg, H/lambda = 0.03, Fn 0.3) the restrained ship
+// keeps its heading exactly while it sways and rolls; the free-running one with its autopilot
+// is turned by the wave's yaw moment.
+TEST(FourDofFixedYaw, QuarteringWavesHoldTheHeading) {
+  const std::unique_ptr<FourDof> fixed = fixed_yaw_model(ship::RudderMode::Autopilot, 0.0);
+  const FourDof& free = *models().smooth();
+  const double course = 30.0 * kPi / 180.0;
+  cont::Vec x0 = cont::Vec::Zero(8);
+  x0[FourDof::kPosition] = 0.5;
+  x0[FourDof::kSurge] = 0.3 * std::sqrt(ship::kGravity * models().ship.length());
+  x0[FourDof::kHeading] = course;
+  x0[FourDof::kRoll] = 2.0 * kPi / 180.0;
+  cont::IntegrationRequest request;
+  for (int i = 1; i <= 200; ++i) request.output_times.push_back(0.5 * i);
+  double heading_fixed = 0.0, heading_free = 0.0, roll_fixed = 0.0, sway_fixed = 0.0;
+  for (const FourDof* model : {static_cast<const FourDof*>(fixed.get()), &free}) {
+    const cont::Integrator integrator(*model, params(*model, 0.3, course, kSteepness));
+    const cont::Trajectory run = integrator.run(0.0, x0, 100.0, request);
+    ASSERT_EQ(run.outputs.size(), 200u);
+    for (const cont::TrajectoryPoint& point : run.outputs) {
+      const double deviation = std::abs(point.x[FourDof::kHeading] - course);
+      if (model == &free) {
+        heading_free = std::max(heading_free, deviation);
+        continue;
+      }
+      heading_fixed = std::max(heading_fixed, deviation);
+      EXPECT_EQ(point.x[FourDof::kYawRate], 0.0) << point.t;
+      EXPECT_EQ(point.x[FourDof::kRudder], 0.0) << point.t;
+      roll_fixed = std::max(roll_fixed, std::abs(point.x[FourDof::kRoll]));
+      sway_fixed = std::max(sway_fixed, std::abs(point.x[FourDof::kSway]));
+    }
+  }
+  std::cout << "[ FourDof  ] quartering waves, 100 s: max |chi - chi_c| yaw fixed "
+            << heading_fixed * 180 / kPi << " deg (max |phi| " << roll_fixed * 180 / kPi
+            << " deg, max |v| " << sway_fixed << " m/s), free " << heading_free * 180 / kPi
+            << " deg\n";
+  EXPECT_EQ(heading_fixed, 0.0);
+  EXPECT_GT(heading_free, 0.1 * kPi / 180.0);
+  EXPECT_GT(sway_fixed, 1e-3);  // the other modes move
+  EXPECT_GT(roll_fixed, 0.5 * kPi / 180.0);
 }

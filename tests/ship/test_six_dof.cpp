@@ -388,3 +388,91 @@ TEST(SixDofPid, TheIntegralIsTheLastStateAndTheJacobianExact) {
   EXPECT_NEAR(f[m.dim() - 1], f9[8], 1e-14);
   EXPECT_NEAR(f[SixDof::kRudder], f9[ship::FourDof::kRudder], 1e-14);
 }
+
+namespace {
+
+// Yaw fixed (manoeuvring.yaw_fixed): the roll row of the roll-yaw system with r' = 0 imposed,
+// chi, r, delta held; everything else the free model's.
+TEST(SixDofFixedYaw, JacobianHeldRatesAndTheRollEquation) {
+  ship::SixDofOptions o;
+  o.manoeuvring.yaw_fixed = true;
+  const SixDof m(seiner(), o);
+  const SixDof& free = model();
+  ASSERT_EQ(m.dim(), free.dim());
+  std::mt19937 rng(13);
+  double worst = 0.0;
+  for (int trial = 0; trial < 2; ++trial) {
+    const cont::Vec x = generic_state(rng);
+    const cont::Vec p = parameters(0.3 + 0.02 * trial, -0.2, 0.06);
+    cont::Mat fx, fp, fx_fd, fp_fd;
+    m.jacobian(0.0, x, p, fx, &fp);
+    cont::finite_difference_jacobian(m, 0.0, x, p, fx_fd, &fp_fd);
+    for (int j = 0; j < fx.cols(); ++j) {
+      const double scale = std::max(fx.col(j).cwiseAbs().maxCoeff(), 1e-300);
+      const double err = (fx.col(j) - fx_fd.col(j)).cwiseAbs().maxCoeff() / scale;
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-6) << "column " << j << " (" << m.state_names()[static_cast<std::size_t>(j)]
+                           << ")";
+    }
+    for (int j = 0; j < fp.cols(); ++j) {
+      const double scale = std::max(fp.col(j).cwiseAbs().maxCoeff(), 1e-300);
+      EXPECT_LT((fp.col(j) - fp_fd.col(j)).cwiseAbs().maxCoeff() / scale, 1e-6)
+          << "parameter " << j;
+    }
+    cont::Vec f(m.dim());
+    m.rhs(0.0, x, p, f);
+    for (int i : {SixDof::kHeading, SixDof::kYawRate, SixDof::kRudder}) {
+      EXPECT_EQ(f[i], 0.0) << m.state_names()[static_cast<std::size_t>(i)];
+      EXPECT_EQ(fx.row(i).cwiseAbs().maxCoeff(), 0.0);
+    }
+  }
+
+  // At r = 0: every component but the held ones and p' is the free model's, to the last bit.
+  // p' is K / I'_xx: at zero trim (I_46 = I_64 = 0) the free model's p' to rounding; at a trim
+  // the free model's p' and r' give K = I'_xx p' + I_46 r' (its roll row), and the restrained
+  // p' differs from the free one by I_46 r' / I'_xx.
+  const ship::Inertia& in = seiner().inertia();
+  const double ixx = seiner().mass() * in.roll_radius * in.roll_radius;
+  const double iyy = free.pitch_inertia(), jxx = in.roll_added_inertia;
+  double level_error = 0.0, trim_error = 0.0, trim_difference = 0.0;
+  for (int trial = 0; trial < 3; ++trial) {
+    cont::Vec x = generic_state(rng);
+    x[SixDof::kYawRate] = 0.0;
+    const cont::Vec p = parameters(0.32, -0.3, 0.05);
+    for (const bool level : {true, false}) {
+      if (level) x[SixDof::kPitch] = 0.0;
+      if (!level) x[SixDof::kPitch] = 0.04 * (trial + 1);
+      cont::Vec f(m.dim()), g(m.dim());
+      m.rhs(0.0, x, p, f);
+      free.rhs(0.0, x, p, g);
+      for (int i = 0; i < m.dim(); ++i) {
+        if (i == SixDof::kHeading || i == SixDof::kYawRate || i == SixDof::kRudder ||
+            i == SixDof::kRollRate)
+          continue;
+        EXPECT_EQ(f[i], g[i]) << m.state_names()[static_cast<std::size_t>(i)];
+      }
+      const double scale = std::abs(g[SixDof::kRollRate]) + 1e-12;
+      if (level) {
+        level_error =
+            std::max(level_error, std::abs(f[SixDof::kRollRate] - g[SixDof::kRollRate]) / scale);
+        continue;
+      }
+      const double theta = x[SixDof::kPitch], c = std::cos(theta), s = std::sin(theta);
+      const double m44 = ixx * c * c + iyy * s * s + jxx;
+      const double m46 = 0.5 * (iyy - ixx) * std::sin(2.0 * theta);
+      const double k = m44 * g[SixDof::kRollRate] + m46 * g[SixDof::kYawRate];
+      trim_error = std::max(trim_error, std::abs(f[SixDof::kRollRate] - k / m44) / scale);
+      trim_difference =
+          std::max(trim_difference, std::abs(f[SixDof::kRollRate] - g[SixDof::kRollRate]) / scale);
+    }
+  }
+  std::cout << "[ SixDof   ] yaw fixed: AutoDiff vs central differences worst " << worst
+            << "; p' against the free model at theta = 0: " << level_error
+            << ", against K / I'_xx rebuilt from it at theta != 0: " << trim_error
+            << " (the free p' differs by up to " << trim_difference << " of itself)\n";
+  EXPECT_LT(level_error, 1e-13);
+  EXPECT_LT(trim_error, 1e-10);
+  EXPECT_GT(trim_difference, 1e-6);
+}
+
+}  // namespace

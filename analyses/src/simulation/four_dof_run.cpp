@@ -118,7 +118,8 @@ FourDofRun simulate_four_dof(const cont::VectorField& field, const ship::FourDof
     x = event.x;
   }
 
-  for (std::size_t i = 0; i < series.size(); ++i) {
+  // With the yaw fixed the heading is held by the restraint: no broaching (header).
+  for (std::size_t i = 0; i < (model.yaw_fixed() ? 0 : series.size()); ++i) {
     const cont::Vec& xi = series.x[i];
     if (std::abs(xi[FourDof::kHeading] - course) > settings.broaching_heading &&
         std::abs(command(xi)) >= dmax) {

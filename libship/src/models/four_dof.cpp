@@ -96,6 +96,10 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
     tracking_time_ = td > 0.0 ? std::sqrt(ti * td) : ti;
   }
 
+  // yaw_fixed combines with every variant (four_dof.hpp): with a frozen rudder the restrained
+  // ship keeps the rudder angle of the parameter delta (a captive test at a given rudder angle),
+  // with the PID autopilot the integral is held like the rudder. Nothing to reject.
+
   const RegularWave wave{options.lambda_over_l * length_, 0.0};
   lambda_ = wave.length;
   k_ = wave.wave_number();

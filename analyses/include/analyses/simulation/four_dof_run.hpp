@@ -10,7 +10,9 @@
 //   capsize     |phi| reaches capsize_roll (a terminal event; seed 002 counts |phi| > 90 deg);
 //   broaching   at some output time |chi - chi_c| > broaching_heading while the autopilot's
 //               command is saturated (|command| >= delta_max): the course cannot be kept even
-//               with maximum opposite rudder;
+//               with maximum opposite rudder; never with the yaw fixed
+//               (FourDofOptions::yaw_fixed: the restraint holds the heading, a deviation is
+//               the start's offset from chi_c, not a loss of course-keeping);
 //   surf-riding over the last quarter of the run the ship stays within a quarter wavelength of
 //               one place on the wave (xi_G/lambda spans less than 0.25): captured by one wave,
 //               at rest on it or oscillating about the surf-riding equilibrium;

@@ -124,11 +124,25 @@
 // autonomous() and is not for continuation. Not combined with the wave-particle lift or GZ on
 // the wave (their tables and kinematics are those of the regular wave); deep water only.
 //
+// Fixed yaw (FourDofOptions::yaw_fixed; seed 000, Kreuzer & Wendt 2000, sec. 6b, fig. 15:
+// ship C in quartering seas "with yaw fixed"): the heading is held at its initial value by a
+// yaw restraint, as a model captive in yaw and free in the other modes. The yaw equation is
+// replaced by the restraint: d chi/dt = 0 and dr/dt = 0, the restraint's moment being whatever
+// cancels N (it is not computed); r keeps its initial value, which must be 0 for the restraint
+// to be a fixed heading (a nonzero r would enter the hull, Munk and centripetal terms as a
+// steady turn that the heading does not follow: the caller's concern, the CLI rejects it). The
+// rudder is held where it is, d delta/dt = 0 (the autopilot has nothing to correct; a frozen
+// rudder stays the parameter delta), and the PID integral with it, dI/dt = 0. Surge, sway and
+// roll are the free model's at the same state. The state vector and its dimension are
+// unchanged (the held states stay in it, constant), so every simulation, CSV and checkpoint
+// works as for free yaw; the Jacobian has zero rows for chi, r (and delta, I), so equilibria are
+// not isolated in those states: the option is for simulation, not for continuation.
+//
 // Mirror symmetry: for a port-starboard symmetric hull, S: (xi, u, v, chi, r, phi, p, delta)
 // -> (xi, u, -v, -chi, -r, -phi, -p, -delta) with chi_c -> -chi_c (and delta -> -delta for the
 // frozen variant) satisfies F(Sx; Sp) = S F(x; p): the Y, K, N derivatives are odd in (v, r, p,
 // phi) by construction (only odd monomials appear), X is even, the Froude-Krylov Y, K, N are odd
-// in chi and X_w is even.
+// in chi and X_w is even. It holds with yaw_fixed too (the held rates are 0, odd and even).
 //
 // FourDofOptions::lateral_coupling = false switches the coupling off: the surge equation loses
 // (m + m_y) v r, X_H and X_R, and the waves no longer act on sway, yaw and roll. The surge-xi
@@ -179,6 +193,9 @@ struct FourDofOptions {
   double integral_gain = 0.0;
   /// A long-crested irregular sea superposed on the regular wave (see above; simulation only).
   std::optional<LongCrestedSea> sea;
+  /// Yaw restrained (seed 000 sec. 6b "yaw fixed"; see above): chi, r, delta (and I) held at
+  /// their initial values, r = 0 expected; surge, sway and roll free. For simulation.
+  bool yaw_fixed = false;
 };
 
 /// The right-hand sides of FourDof's momentum equations before division by the virtual inertia
@@ -189,8 +206,8 @@ struct FourDofForces {
   S roll{0.0};            // all roll terms, roll_wave and roll_restoring included
   S roll_wave{0.0};       // K_w, the linear Froude-Krylov roll moment
   S roll_restoring{0.0};  // -W GZ
-  S rudder_rate{0.0};     // d delta / dt [rad/s] (autopilot variant)
-  S integral_rate{0.0};   // dI/dt [rad] (PID variant)
+  S rudder_rate{0.0};     // d delta / dt [rad/s] (autopilot variant; 0 with yaw fixed)
+  S integral_rate{0.0};   // dI/dt [rad] (PID variant; 0 with yaw fixed)
 };
 
 class FourDof : public cont::AutoDiffVectorField<FourDof> {
@@ -231,6 +248,8 @@ class FourDof : public cont::AutoDiffVectorField<FourDof> {
                                       int integral_index = -1) const;
   /// True for the PID autopilot (integral_gain > 0).
   bool pid() const { return pid_; }
+  /// True with the yaw restraint (FourDofOptions::yaw_fixed): chi, r, delta and I held.
+  bool yaw_fixed() const { return options_.yaw_fixed; }
 
   /// False with an irregular sea: the field then depends on t.
   bool autonomous() const { return sea_.empty(); }
@@ -539,6 +558,8 @@ FourDofForces<S> FourDof::generalized_forces(const Eigen::Matrix<S, -1, 1>& x,
       -mass_ * kGravity * restoring_lever(phi, x[kPosition], chi, S(p[kSteepness]));
   out.roll = k_h + z_r_ * normal_force * cd - z_h_ * y_lift + added_.surge * z_h_ * u * r +
              damping + out.roll_wave + out.roll_restoring;
+  // Yaw fixed: the rudder and the integral are held (rates 0, as initialised).
+  if (options_.yaw_fixed) return out;
   if (!frozen_ && !pid_)
     out.rudder_rate =
         (limited(rudder_command(chi, r, S(p[kCourse]))) - delta) / autopilot_.time_constant;
@@ -563,8 +584,9 @@ void FourDof::evaluate(double t, const Eigen::Matrix<S, -1, 1>& x, const Eigen::
   f[kPosition] = (x[kSurge] * cos(chi) - x[kSway] * sin(chi) - c_) / lambda_;
   f[kSurge] = q.surge / (mass_ + added_.surge);
   f[kSway] = q.sway / (mass_ + added_.sway);
-  f[kHeading] = x[kYawRate];
-  f[kYawRate] = q.yaw / (izz_ + added_.yaw);
+  // Yaw fixed: the restraint's moment cancels q.yaw, and the heading is held (see above).
+  f[kHeading] = options_.yaw_fixed ? S(0.0) : S(x[kYawRate]);
+  f[kYawRate] = options_.yaw_fixed ? S(0.0) : S(q.yaw / (izz_ + added_.yaw));
   f[kRoll] = x[kRollRate];
   f[kRollRate] = q.roll / (ixx_ + added_.roll);
   if (!frozen_) f[kRudder] = q.rudder_rate;

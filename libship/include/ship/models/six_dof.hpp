@@ -89,8 +89,16 @@
 // zero-speed strip theory: low encounter frequencies in following seas are where strip theory
 // is weakest, seed-003 digest); nonlinear restoring and Froude-Krylov forces.
 //
+// Fixed yaw (options.manoeuvring.yaw_fixed; seed 000 sec. 6b, a model restrained in yaw; see
+// four_dof.hpp): r' = 0 is imposed and the restraint's yaw moment is whatever holds it, so the
+// yaw row of the roll-yaw system is the restraint's and its roll row becomes I'_xx p' = K (the
+// coupling (I_yy - I_xx) sin(2 theta)/2 r' vanishes with r'); d chi/dt = 0: the kinematic
+// p tan theta of the heading is taken up by the restraint too (it holds chi, not the yaw angle
+// of the body axes). The rudder and the PID integral are held (FourDof's rates are 0); surge,
+// sway, heave, pitch and the memory are unchanged, with r at its initial value (0).
+//
 // Mirror symmetry: (xi, u, -v, -chi, -r, -phi, -p, -delta, z, w, theta, q, s) with chi_c ->
-// -chi_c maps solutions onto solutions for a port-starboard symmetric hull.
+// -chi_c maps solutions onto solutions for a port-starboard symmetric hull (with yaw fixed too).
 
 #include <algorithm>
 #include <array>
@@ -362,10 +370,16 @@ void SixDof::evaluate(double t, const Eigen::Matrix<S, -1, 1>& x, const Eigen::M
   f[kPosition] = (u * cos(chi) - v * sin(chi) - manoeuvring_.celerity()) / lambda;
   f[kSurge] = q4.surge / manoeuvring_.surge_virtual_mass();
   f[kSway] = q4.sway / manoeuvring_.sway_virtual_mass();
-  f[kHeading] = r + pr * st / ct;
-  f[kYawRate] = (m44 * n_moment - m64 * k_moment) / det_h;
+  if (manoeuvring_.yaw_fixed()) {  // r' = 0 imposed: the roll row alone, chi held (above)
+    f[kHeading] = S(0.0);
+    f[kYawRate] = S(0.0);
+    f[kRollRate] = k_moment / m44;
+  } else {
+    f[kHeading] = r + pr * st / ct;
+    f[kYawRate] = (m44 * n_moment - m64 * k_moment) / det_h;
+    f[kRollRate] = (m66 * k_moment - m46 * n_moment) / det_h;
+  }
   f[kRoll] = pr / ct;
-  f[kRollRate] = (m66 * k_moment - m46 * n_moment) / det_h;
   f[kRudder] = q4.rudder_rate;
   f[kHeave] = x[kHeaveRate];
   f[kHeaveRate] = (m55 * z_force - a35_ * m_moment) / det_v;
