@@ -3,7 +3,8 @@
 //              [--gamma G] [--components N] --exposure T --runs N [--seed S0]
 //              [--confidence C] [--lambda-over-l R] [--steepness S] [--phi-max-deg A]
 //              [--broaching-deg A] [--roll-damping A[,B]] [--rtol R] [--atol A]
-//              [--threads N] [--checkpoint FILE] [--json] [--out DIR]
+//              [--integral-gain K] [--fixed-yaw] [--threads N] [--checkpoint FILE] [--json]
+//              [--out DIR]
 // Capsize and broaching probability within the exposure time T in a long-crested irregular
 // sea, by Monte Carlo over N realisations of the sea (seeds S0, S0 + 1, ...; default S0 = 1),
 // with Wilson confidence intervals and the capsize rate (analyses/simulation/capsize_risk.hpp).
@@ -11,7 +12,8 @@
 // risk.png (the fraction of runs not yet capsized or broached against time). --checkpoint FILE
 // records each finished realisation; a rerun with the same inputs resumes, and a rerun with
 // more --runs adds realisations to the same study. Runs that fail (integrator) are left out of
-// the estimates, reported, and make the exit code 3.
+// the estimates, reported, and make the exit code 3. --fixed-yaw restrains the yaw
+// (FourDofOptions::yaw_fixed, seed 000 sec. 6b): heading held at chi_c, so no run broaches.
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -65,6 +67,8 @@ class RiskCommand : public Command {
     app.add_option("--atol", atol_, "Absolute tolerance of the integrator (default 1e-8)");
     app.add_option("--integral-gain", integral_gain_,
                    "K_I [1/s] of a PID autopilot (default 0: the ship's PD autopilot)");
+    app.add_flag("--fixed-yaw", fixed_yaw_,
+                 "Yaw restrained: heading held at chi_c, rudder at 0 (no broaching)");
     app.add_option("--threads", threads_, "Worker threads (0: one per hardware thread)");
     app.add_option("--checkpoint", checkpoint_,
                    "Record finished realisations in FILE and resume from it");
@@ -128,6 +132,7 @@ class RiskCommand : public Command {
   std::string ship_, model_, fn_, heading_deg_, exposure_, runs_, seed0_, confidence_,
       lambda_over_l_, steepness_, phi_max_deg_, broaching_deg_, roll_damping_, rtol_, atol_,
       threads_, checkpoint_, integral_gain_;
+  bool fixed_yaw_ = false;
   SeaFlags sea_;
   OutputOptions output_;
 };
@@ -221,6 +226,7 @@ int RiskCommand::run(const Invocation& invocation) {
     if (!(settings.model.integral_gain >= 0.0 && settings.model.integral_gain < 10.0))
       throw cont::InputError("--integral-gain", integral_gain_, "must be in [0, 10) (K_I [1/s])");
   }
+  settings.model.yaw_fixed = fixed_yaw_;
   // The model must build (a ship that lacks what it needs is an input error, before any run).
   try {
     ship::FourDofOptions o = settings.model;
@@ -248,7 +254,8 @@ int RiskCommand::run(const Invocation& invocation) {
                         {"broaching_deg", settings.run.broaching_heading / kDeg},
                         {"rtol", settings.run.integrator.rtol},
                         {"atol", settings.run.integrator.atol},
-                        {"autopilot_integral_gain", settings.model.integral_gain}};
+                        {"autopilot_integral_gain", settings.model.integral_gain},
+                        {"yaw_fixed", settings.model.yaw_fixed}};
   if (settings.model.roll_damping) inputs["roll_damping"] = roll_damping_;
 
   std::vector<analyses::RiskRun> results(static_cast<std::size_t>(runs));
@@ -346,7 +353,8 @@ int RiskCommand::run(const Invocation& invocation) {
     std::ostringstream os;
     const auto pct = [](double v) { return number_text(std::round(v * 1000) / 10); };
     os << ship.name() << " " << kind << ", Fn " << number_text(settings.fn) << ", chi_c "
-       << number_text(heading_deg) << " deg, " << spectrum.name() << " H_s "
+       << number_text(heading_deg) << " deg" << (fixed_yaw_ ? " (yaw fixed)" : "") << ", "
+       << spectrum.name() << " H_s "
        << number_text(std::round(spectrum.significant_height() * 100) / 100) << " m T_p "
        << number_text(std::round(spectrum.peak_period() * 100) / 100) << " s, "
        << summary.runs - summary.failed << " runs of " << number_text(exposure) << " s: capsize "

@@ -4,7 +4,8 @@
 // capsize simulate SHIP --model 4dof|6dof --fn F --heading-deg CHI --lambda-over-l R --steepness S
 //                  [--t-end T] [--dt DT] [--x0 V1,...] [--xi0 X] [--phi-max-deg A]
 //                  [--broaching-deg A] [--roll-damping A[,B]] [--restoring calm|wave] [--rtol R]
-//                  [--atol A] [--max-steps N] [--json] [--out DIR]
+//                  [--atol A] [--max-steps N] [--integral-gain K] [--fixed-yaw] [--json]
+//                  [--out DIR]
 //                  [--spectrum jonswap|pierson-moskowitz|bretschneider --hs H [--tp T] [--t1 T]
 //                   [--gamma G] [--components N] [--seed S]]
 // Integrates a built-in model in time (analyses::simulate, SUNDIALS CVODES) and writes the time
@@ -21,6 +22,9 @@
 // --spectrum ... adds a long-crested irregular sea (one realisation, --seed) to the regular wave
 // of --steepness (then optional, default 0); --lambda-over-l then only sets the wave-fixed frame
 // of xi_G (default: the peak wavelength).
+// --fixed-yaw restrains the yaw (FourDofOptions::yaw_fixed; seed 000 sec. 6b): the heading,
+// yaw rate and rudder stay at their start values (chi_c, 0, 0 by default; --x0 must give r = 0),
+// so the heading column is constant and the outcome is never broaching.
 #include <cctype>
 #include <cmath>
 #include <iostream>
@@ -67,6 +71,9 @@ class SimulateCommand : public Command {
     sea_.add_to(app);
     app.add_option("--integral-gain", integral_gain_,
                    "4dof/6dof: K_I [1/s] of a PID autopilot (default 0: the ship's PD autopilot)");
+    app.add_flag("--fixed-yaw", fixed_yaw_,
+                 "4dof/6dof: yaw restrained, heading and rudder held at their start values "
+                 "(seed 000's \"yaw fixed\"; never broaching)");
     app.add_flag("--no-diffraction", no_diffraction_,
                  "6dof: leave out the heave and pitch diffraction (Froude-Krylov only)");
     app.add_option("--broaching-deg", broaching_deg_,
@@ -103,6 +110,7 @@ class SimulateCommand : public Command {
                                       {"--integral-gain", &integral_gain_}})
       if (!value->empty()) throw cont::InputError(flag, *value, "only with --model 4dof");
     if (model_flags_.wave_lift) throw cont::InputError("--wave-lift", "", "only with --model 4dof");
+    if (fixed_yaw_) throw cont::InputError("--fixed-yaw", "", "only with --model 4dof or 6dof");
     if (sea_.given()) throw cont::InputError("--spectrum", sea_.spectrum, "only with --model");
     sea_.check_unused();
     if (t_end_.empty()) throw cont::InputError("--t-end", "", "is required");
@@ -292,7 +300,7 @@ class SimulateCommand : public Command {
       broaching_deg_, roll_damping_;
   FourDofModelFlags model_flags_;
   SeaFlags sea_;
-  bool no_diffraction_ = false;
+  bool no_diffraction_ = false, fixed_yaw_ = false;
   std::string integral_gain_;
   std::vector<std::string> sets_;
   OutputOptions output_;
@@ -418,6 +426,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     if (!(options.integral_gain >= 0.0 && options.integral_gain < 10.0))
       throw cont::InputError("--integral-gain", integral_gain_, "must be in [0, 10) (K_I [1/s])");
   }
+  options.yaw_fixed = fixed_yaw_;
   if (irregular) {
     if (options.restoring != ship::Restoring::CalmWater)
       throw cont::InputError("--restoring", model_flags_.restoring,
@@ -468,6 +477,10 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
       throw cont::InputError("--x0", x0_, "the surge speed u must be > 0 (ahead motion)");
     if (!(std::abs(x0[FourDof::kRoll]) < settings.capsize_roll))
       throw cont::InputError("--x0", x0_, "the roll angle starts beyond the capsize angle");
+    // The restraint holds the heading: a yaw rate would be a steady turn the heading does not
+    // follow (four_dof.hpp).
+    if (fixed_yaw_ && x0[FourDof::kYawRate] != 0.0)
+      throw cont::InputError("--x0", x0_, "with --fixed-yaw the yaw rate r must be 0");
   } else {
     x0[FourDof::kPosition] = xi0.value_or(0.5);
     x0[FourDof::kSurge] = fn * std::sqrt(ship::kGravity * ship.length());
@@ -498,6 +511,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
   inputs["forces"] = model_flags_.describe();
   if (six_dof) inputs["forces"]["diffraction"] = !no_diffraction_;
   inputs["autopilot_integral_gain"] = options.integral_gain;
+  inputs["yaw_fixed"] = options.yaw_fixed;
   if (irregular) inputs["irregular_sea"] = sea_.describe();
   const nlohmann::json settings_json{{"integrator", "SUNDIALS CVODES"},
                                      {"method", cont::to_string(integrator.method)},
@@ -555,6 +569,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
        << number_text(heading_deg) << " deg, lambda/L "
        << number_text(std::round(lambda_over_l * 1e4) / 1e4) << ", H/lambda "
        << number_text(steepness);
+    if (options.yaw_fixed) os << ", yaw fixed";
     if (irregular) {
       const ship::WaveSpectrum spectrum = sea_.spectrum_model();
       os << ", " << spectrum.name() << " H_s "

@@ -105,3 +105,28 @@ TEST(CliRisk, BadInputExitsTwoWithoutOutput) {
 }
 
 }  // namespace
+
+namespace {
+
+// --fixed-yaw is part of the study (metadata.json, checkpoint identity): a checkpoint of a
+// fixed-yaw study refuses a free-yaw rerun; a restrained ship never broaches.
+TEST(CliRisk, FixedYawIsPartOfTheStudy) {
+  cli_test::TempDir dir("risk-fixed-yaw");
+  const fs::path checkpoint = dir / "risk.ckpt";
+  std::vector<std::string> args = risk_args("2", dir / "a", checkpoint);
+  args.push_back("--fixed-yaw");
+  const auto first = cli_test::run(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find("yaw fixed"), std::string::npos) << first.out;
+  const json meta = json::parse(cli_test::read_file(dir / "a" / "metadata.json"));
+  EXPECT_EQ(meta["inputs"]["yaw_fixed"], true);
+  EXPECT_EQ(meta["results"]["broaching"]["events"], 0);
+  std::cout << "[ risk CLI ] " << first.out;
+
+  const auto refused = cli_test::run(risk_args("2", dir / "b", checkpoint));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--checkpoint"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "b"));
+}
+
+}  // namespace

@@ -538,3 +538,56 @@ TEST(CliSimulateFourDof, PidAutopilotWritesItsIntegral) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--integral-gain"), std::string::npos) << bad.err;
 }
+
+namespace {
+
+// --fixed-yaw (seed 000's "yaw fixed"): the heading, yaw rate and rudder columns stay at their
+// start values while the ship sways and rolls; never broaching; recorded in metadata.json. A
+// start with a yaw rate, or the flag without --model, is an error naming the flag.
+TEST(CliSimulateFourDof, FixedYawHoldsTheHeading) {
+  cli_test::TempDir dir("simulate-fixed-yaw");
+  for (const char* kind : {"4dof", "6dof"}) {
+    const bool six = std::string(kind) == "6dof";
+    const fs::path out = dir / kind;
+    const auto r = cli_test::run(
+        {"simulate", six ? "a2-purse-seiner" : "son-nomoto-container", "--model", kind, "--fn",
+         six ? "0.3" : "0.2", "--heading-deg", "-30", "--lambda-over-l", "1.5", "--steepness",
+         "0.04", "--fixed-yaw", "--t-end", six ? "30" : "60", "--dt", "1", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("yaw fixed"), std::string::npos) << r.out;
+    std::string header;
+    const auto rows = parse_csv(cli_test::read_file(out / "timeseries.csv"), &header);
+    ASSERT_EQ(rows.size(), six ? 31u : 61u);
+    EXPECT_EQ(header.rfind("t,xi_over_lambda,u,v,chi,r,phi,p,delta", 0), 0u) << header;
+    double max_sway = 0.0, max_roll = 0.0;
+    for (const auto& row : rows) {
+      EXPECT_EQ(row[4], rows.front()[4]) << kind << " t " << row[0];  // chi
+      EXPECT_EQ(row[5], 0.0) << kind << " t " << row[0];              // r
+      EXPECT_EQ(row[8], 0.0) << kind << " t " << row[0];              // delta
+      max_sway = std::max(max_sway, std::abs(row[3]));
+      max_roll = std::max(max_roll, std::abs(row[6]));
+    }
+    EXPECT_NEAR(rows.front()[4], -30.0 * 3.14159265358979 / 180.0, 1e-12);
+    const json meta = json::parse(cli_test::read_file(out / "metadata.json"));
+    EXPECT_EQ(meta["inputs"]["yaw_fixed"], true);
+    EXPECT_EQ(meta["results"]["max_heading_deviation_deg"].get<double>(), 0.0);
+    EXPECT_NE(meta["results"]["outcome"], "broaching");
+    EXPECT_TRUE(meta["results"]["broaching_time"].is_null());
+    std::cout << "[ " << kind << " CLI ] yaw fixed at chi_c = -30 deg: " << r.out << "  max |v| "
+              << max_sway << " m/s, max |phi| " << max_roll * 57.29578 << " deg, chi constant over "
+              << rows.size() << " samples\n";
+    EXPECT_GT(max_sway, 1e-3);  // the other modes are free
+  }
+  const auto turning =
+      cli_test::run({"simulate", "son-nomoto-container", "--model", "4dof", "--fn", "0.2",
+                     "--heading-deg", "-30", "--lambda-over-l", "1.5", "--steepness", "0.03",
+                     "--fixed-yaw", "--x0", "0.5,5,0,-0.5,0.01,0,0,0"});
+  EXPECT_EQ(turning.exit_code, 2);
+  EXPECT_NE(turning.err.find("--x0"), std::string::npos) << turning.err;
+  const auto no_model = cli_test::run(
+      {"simulate", "cusp", "--set", "mu=0", "--x0", "1", "--t-end", "1", "--fixed-yaw"});
+  EXPECT_EQ(no_model.exit_code, 2);
+  EXPECT_NE(no_model.err.find("--fixed-yaw"), std::string::npos) << no_model.err;
+}
+
+}  // namespace

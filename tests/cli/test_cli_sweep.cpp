@@ -133,3 +133,43 @@ TEST(CliSweep, CheckpointResumesWithIdenticalCases) {
 }
 
 }  // namespace
+
+namespace {
+
+// --fixed-yaw is part of the run (metadata.json and the checkpoint identity, as
+// --integral-gain): a checkpoint of a fixed-yaw sweep refuses a free-yaw rerun, and no height
+// broaches.
+TEST(CliSweep, FixedYawIsInTheMetadataAndTheCheckpointIdentity) {
+  cli_test::TempDir dir("sweep-fixed-yaw");
+  const std::string file = (dir / "sweep.jsonl").string();
+  std::vector<std::string> args = {"sweep",         "kreuzer-wendt-ship-c",
+                                   "--model",       "4dof",
+                                   "--fn",          "0.2776",
+                                   "--heading-deg", "30",
+                                   "--heights",     "6",
+                                   "--period-law",  "4.6,0.7,1",
+                                   "--transient",   "100",
+                                   "--window",      "200",
+                                   "--checkpoint",  file,
+                                   "--out",         (dir / "out").string(),
+                                   "--fixed-yaw"};
+  const auto first = cli_test::run(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find("yaw fixed"), std::string::npos) << first.out;
+  const nlohmann::json meta =
+      nlohmann::json::parse(cli_test::read_file(dir / "out" / "metadata.json"));
+  EXPECT_EQ(meta["inputs"]["yaw_fixed"], true);
+  ASSERT_EQ(meta["results"]["cases"].size(), 1u);
+  EXPECT_TRUE(meta["results"]["cases"][0]["broaching_time"].is_null());
+  std::cout << "[ sweep CLI ] " << first.out;
+
+  args.pop_back();  // the same sweep with free yaw
+  args[19] = (dir / "free").string();
+  const auto refused = cli_test::run(args);
+  EXPECT_EQ(refused.exit_code, 2);
+  ASSERT_EQ(refused.err_lines().size(), 1u) << refused.err;
+  EXPECT_NE(refused.err.find("--checkpoint"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "free"));
+}
+
+}  // namespace
