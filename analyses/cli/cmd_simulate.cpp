@@ -4,7 +4,8 @@
 // capsize simulate SHIP --model 4dof|6dof --fn F --heading-deg CHI --lambda-over-l R --steepness S
 //                  [--t-end T] [--dt DT] [--x0 V1,...] [--xi0 X] [--phi-max-deg A]
 //                  [--broaching-deg A] [--roll-damping A[,B]] [--restoring calm|wave] [--rtol R]
-//                  [--atol A] [--max-steps N] [--integral-gain K] [--fixed-yaw] [--json]
+//                  [--atol A] [--max-steps N] [--integral-gain K] [--fixed-yaw | --fixed-rudder]
+//                  [--json]
 //                  [--out DIR]
 //                  [--spectrum jonswap|pierson-moskowitz|bretschneider --hs H [--tp T] [--t1 T]
 //                   [--gamma G] [--components N] [--seed S]]
@@ -24,7 +25,8 @@
 // of xi_G (default: the peak wavelength).
 // --fixed-yaw restrains the yaw (FourDofOptions::yaw_fixed; seed 000 sec. 6b): the heading,
 // yaw rate and rudder stay at their start values (chi_c, 0, 0 by default; --x0 must give r = 0),
-// so the heading column is constant and the outcome is never broaching.
+// so the heading column is constant and the outcome is never broaching. --fixed-rudder holds
+// the rudder at its start value with the yaw free (FourDofOptions::rudder_held; sec. 6a).
 #include <cctype>
 #include <cmath>
 #include <iostream>
@@ -75,6 +77,9 @@ class SimulateCommand : public Command {
     app.add_flag("--fixed-yaw", fixed_yaw_,
                  "4dof/6dof: yaw restrained, heading and rudder held at their start values "
                  "(seed 000's \"yaw fixed\"; never broaching)");
+    app.add_flag("--fixed-rudder", fixed_rudder_,
+                 "4dof/6dof: rudder held at its start value with the yaw free, no autopilot "
+                 "(seed 000's following-sea runs)");
     app.add_flag("--no-diffraction", no_diffraction_,
                  "6dof: leave out the heave and pitch diffraction (Froude-Krylov only)");
     app.add_option("--broaching-deg", broaching_deg_,
@@ -112,6 +117,8 @@ class SimulateCommand : public Command {
       if (!value->empty()) throw cont::InputError(flag, *value, "only with --model 4dof");
     if (model_flags_.wave_lift) throw cont::InputError("--wave-lift", "", "only with --model 4dof");
     if (fixed_yaw_) throw cont::InputError("--fixed-yaw", "", "only with --model 4dof or 6dof");
+    if (fixed_rudder_)
+      throw cont::InputError("--fixed-rudder", "", "only with --model 4dof or 6dof");
     if (sea_.given()) throw cont::InputError("--spectrum", sea_.spectrum, "only with --model");
     sea_.check_unused();
     if (t_end_.empty()) throw cont::InputError("--t-end", "", "is required");
@@ -302,7 +309,7 @@ class SimulateCommand : public Command {
       broaching_deg_, roll_damping_;
   FourDofModelFlags model_flags_;
   SeaFlags sea_;
-  bool no_diffraction_ = false, fixed_yaw_ = false;
+  bool no_diffraction_ = false, fixed_yaw_ = false, fixed_rudder_ = false;
   std::string integral_gain_;
   std::vector<std::string> sets_;
   OutputOptions output_;
@@ -429,6 +436,9 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
       throw cont::InputError("--integral-gain", integral_gain_, "must be in [0, 10) (K_I [1/s])");
   }
   options.yaw_fixed = fixed_yaw_;
+  options.rudder_held = fixed_rudder_;
+  if (fixed_yaw_ && fixed_rudder_)
+    throw cont::InputError("--fixed-rudder", "", "give either --fixed-yaw or --fixed-rudder");
   if (irregular) {
     if (options.restoring != ship::Restoring::CalmWater)
       throw cont::InputError("--restoring", model_flags_.restoring,
@@ -515,6 +525,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
   if (six_dof) inputs["forces"]["diffraction"] = !no_diffraction_;
   inputs["autopilot_integral_gain"] = options.integral_gain;
   inputs["yaw_fixed"] = options.yaw_fixed;
+  inputs["rudder_held"] = options.rudder_held;
   if (irregular) inputs["irregular_sea"] = sea_.describe();
   const nlohmann::json settings_json{{"integrator", "SUNDIALS CVODES"},
                                      {"method", cont::to_string(integrator.method)},
@@ -573,6 +584,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
        << number_text(std::round(lambda_over_l * 1e4) / 1e4) << ", H/lambda "
        << number_text(steepness);
     if (options.yaw_fixed) os << ", yaw fixed";
+    if (options.rudder_held) os << ", rudder fixed";
     if (irregular) {
       const ship::WaveSpectrum spectrum = sea_.spectrum_model();
       os << ", " << spectrum.name() << " H_s "

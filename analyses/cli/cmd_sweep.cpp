@@ -2,7 +2,7 @@
 //                 (--period-law A,B,H0 | --lambda-over-l R) [--heading-deg CHI]
 //                 [--transient S] [--window S] [--dt S] [--roll0-deg A] [--tolerance-deg A]
 //                 [--phi-max-deg A] [--threads N] [--checkpoint FILE] [--restoring calm|wave]
-//                 [--wave-lift] [--integral-gain K] [--fixed-yaw]
+//                 [--wave-lift] [--integral-gain K] [--fixed-yaw | --fixed-rudder]
 //                 [--json] [--out DIR]
 // The brute-force bifurcation diagram over the wave height (analyses/bifurcation/
 // height_sweep.hpp; seed 000, Kreuzer & Wendt 2000, sec. 6): at each H the model is built at
@@ -14,6 +14,8 @@
 // against H, capsizes marked). An integrator failure keeps what was computed and exits 3.
 // --fixed-yaw restrains the yaw (seed 000 sec. 6b, fig. 15: ship C in quartering seas "with
 // yaw fixed"; FourDofOptions::yaw_fixed): the heading is held at chi_c and the rudder at 0.
+// --fixed-rudder holds the rudder at 0 with the yaw free (sec. 6a, following seas: "fixed rudder
+// while the ship was free to yaw"; FourDofOptions::rudder_held): no autopilot.
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -125,6 +127,8 @@ class SweepCommand : public Command {
                    "K_I [1/s] of a PID autopilot (default 0: the ship's PD autopilot)");
     app.add_flag("--fixed-yaw", fixed_yaw_,
                  "Yaw restrained: heading held at chi_c, rudder at 0 (seed 000's \"yaw fixed\")");
+    app.add_flag("--fixed-rudder", fixed_rudder_,
+                 "Rudder held at 0, yaw free, no autopilot (seed 000's following-sea runs)");
     output_.declare(app);
   }
 
@@ -207,12 +211,16 @@ class SweepCommand : public Command {
         throw cont::InputError("--integral-gain", integral_gain_, "must be in [0, 10) (K_I [1/s])");
     }
     settings.options.yaw_fixed = fixed_yaw_;
+    settings.options.rudder_held = fixed_rudder_;
+    if (fixed_yaw_ && fixed_rudder_)
+      throw cont::InputError("--fixed-rudder", "", "give either --fixed-yaw or --fixed-rudder");
     std::unique_ptr<analyses::OutputDirectory> out;
     if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
 
     const nlohmann::json inputs{
         {"autopilot_integral_gain", settings.options.integral_gain},
         {"yaw_fixed", settings.options.yaw_fixed},
+        {"rudder_held", settings.options.rudder_held},
         {"ship", ship.name()},
         {"kg", ship.loading().kg},
         {"model", model_},
@@ -329,8 +337,9 @@ class SweepCommand : public Command {
     } else {
       std::ostringstream os;
       os << ship.name() << " " << model_ << ", Fn " << number_text(settings.fn) << ", chi_c "
-         << number_text(heading_deg) << " deg" << (fixed_yaw_ ? ", yaw fixed" : "") << ": "
-         << sweep.cases.size() << " wave heights (" << std::setprecision(3) << compute_s << " s)\n";
+         << number_text(heading_deg) << " deg" << (fixed_yaw_ ? ", yaw fixed" : "")
+         << (fixed_rudder_ ? ", rudder fixed" : "") << ": " << sweep.cases.size()
+         << " wave heights (" << std::setprecision(3) << compute_s << " s)\n";
       for (const analyses::HeightCase& c : sweep.cases) {
         os << "  H " << std::setw(6) << number_text(c.height) << " m";
         os << std::setprecision(4);
@@ -363,7 +372,7 @@ class SweepCommand : public Command {
       window_, dt_, roll0_deg_, tolerance_deg_, phi_max_deg_, threads_, checkpoint_;
   FourDofModelFlags model_flags_;
   std::string integral_gain_;
-  bool fixed_yaw_ = false;
+  bool fixed_yaw_ = false, fixed_rudder_ = false;
   OutputOptions output_;
 };
 

@@ -590,4 +590,34 @@ TEST(CliSimulateFourDof, FixedYawHoldsTheHeading) {
   EXPECT_NE(no_model.err.find("--fixed-yaw"), std::string::npos) << no_model.err;
 }
 
+// --fixed-rudder (seed 000's following-sea runs): the rudder stays at 0 while the quartering
+// wave turns the free ship, which the autopilot would otherwise correct.
+TEST(CliSimulateFourDof, FixedRudderLeavesTheYawFree) {
+  cli_test::TempDir dir("simulate-fixed-rudder");
+  const fs::path out = dir / "out";
+  const auto r =
+      cli_test::run({"simulate", "son-nomoto-container", "--model", "4dof", "--fn", "0.2",
+                     "--heading-deg", "-30", "--lambda-over-l", "1.5", "--steepness", "0.04",
+                     "--fixed-rudder", "--t-end", "60", "--dt", "1", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("rudder fixed"), std::string::npos) << r.out;
+  std::string header;
+  const auto rows = parse_csv(cli_test::read_file(out / "timeseries.csv"), &header);
+  ASSERT_EQ(rows.size(), 61u);
+  double max_yaw_rate = 0.0;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row[8], 0.0) << "t " << row[0];  // delta
+    max_yaw_rate = std::max(max_yaw_rate, std::abs(row[5]));
+  }
+  EXPECT_GT(max_yaw_rate, 1e-4);  // the yaw is free
+  const json meta = json::parse(cli_test::read_file(out / "metadata.json"));
+  EXPECT_EQ(meta["inputs"]["rudder_held"], true);
+  EXPECT_EQ(meta["inputs"]["yaw_fixed"], false);
+  const auto both = cli_test::run({"simulate", "son-nomoto-container", "--model", "4dof", "--fn",
+                                   "0.2", "--heading-deg", "-30", "--lambda-over-l", "1.5",
+                                   "--steepness", "0.04", "--fixed-rudder", "--fixed-yaw"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--fixed-rudder"), std::string::npos) << both.err;
+}
+
 }  // namespace

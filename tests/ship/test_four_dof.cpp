@@ -946,6 +946,39 @@ TEST(FourDofFixedYaw, HeldRatesAndTheFreeModelsSurgeSwayAndRoll) {
   EXPECT_EQ(f[FourDof::kHeadingErrorIntegral], 0.0);
 }
 
+// Rudder held, yaw free (seed 000 sec. 6a): only the rudder (and the PID integral) is held; every
+// other rate is the autopilot model's to the last bit, the yaw acceleration included.
+TEST(FourDofRudderHeld, HoldsTheRudderAndLeavesTheYawFree) {
+  std::mt19937 rng(29);
+  for (double gain : {0.0, 0.05}) {
+    ship::FourDofOptions o;
+    o.lambda_over_l = kLambdaOverL;
+    o.righting_lever_heels = 36;
+    o.wave_force_headings = 36;
+    o.integral_gain = gain;
+    const FourDof steered(models().ship, o);
+    o.rudder_held = true;
+    const FourDof held(models().ship, o);
+    for (int trial = 0; trial < 4; ++trial) {
+      cont::Vec x = cont::Vec::Zero(held.dim());
+      x.head(8) = random_state(*models().smooth(), rng);
+      if (held.pid()) x[FourDof::kHeadingErrorIntegral] = 0.7;
+      const cont::Vec p = params(held, 0.33, 0.4, 0.04);
+      const cont::Vec f = held(0.0, x, p), g = steered(0.0, x, p);
+      EXPECT_EQ(f[FourDof::kRudder], 0.0);
+      EXPECT_NE(g[FourDof::kRudder], 0.0);  // the autopilot would move it
+      if (held.pid()) {
+        EXPECT_EQ(f[FourDof::kHeadingErrorIntegral], 0.0);
+      }
+      for (int i = 0; i < FourDof::kRudder; ++i) EXPECT_EQ(f[i], g[i]) << "component " << i;
+      cont::Mat j;
+      held.jacobian(0.0, x, p, j, nullptr);
+      EXPECT_EQ(j.row(FourDof::kRudder).norm(), 0.0);
+      EXPECT_NE(j(FourDof::kYawRate, FourDof::kYawRate), 0.0);
+    }
+  }
+}
+
 // In quartering regular waves (chi_c = 30 deg, H/lambda = 0.03, Fn 0.3) the restrained ship
 // keeps its heading exactly while it sways and rolls; the free-running one with its autopilot
 // is turned by the wave's yaw moment.

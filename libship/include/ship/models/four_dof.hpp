@@ -196,6 +196,10 @@ struct FourDofOptions {
   /// Yaw restrained (seed 000 sec. 6b "yaw fixed"; see above): chi, r, delta (and I) held at
   /// their initial values, r = 0 expected; surge, sway and roll free. For simulation.
   bool yaw_fixed = false;
+  /// Rudder held at its initial angle with the yaw free (seed 000 sec. 6a, following seas:
+  /// "fixed rudder while the ship was free to yaw"): d delta/dt = 0 and, with PID, dI/dt = 0;
+  /// the autopilot is off. For simulation (the delta row of the Jacobian is zero).
+  bool rudder_held = false;
 };
 
 /// The right-hand sides of FourDof's momentum equations before division by the virtual inertia
@@ -206,8 +210,9 @@ struct FourDofForces {
   S roll{0.0};            // all roll terms, roll_wave and roll_restoring included
   S roll_wave{0.0};       // K_w, the linear Froude-Krylov roll moment
   S roll_restoring{0.0};  // -W GZ
-  S rudder_rate{0.0};     // d delta / dt [rad/s] (autopilot variant; 0 with yaw fixed)
-  S integral_rate{0.0};   // dI/dt [rad] (PID variant; 0 with yaw fixed)
+  S rudder_rate{0.0};     // d delta / dt [rad/s] (autopilot variant; 0 with yaw fixed or
+                          // rudder held)
+  S integral_rate{0.0};   // dI/dt [rad] (PID variant; 0 with yaw fixed or rudder held)
 };
 
 class FourDof : public cont::AutoDiffVectorField<FourDof> {
@@ -558,8 +563,8 @@ FourDofForces<S> FourDof::generalized_forces(const Eigen::Matrix<S, -1, 1>& x,
       -mass_ * kGravity * restoring_lever(phi, x[kPosition], chi, S(p[kSteepness]));
   out.roll = k_h + z_r_ * normal_force * cd - z_h_ * y_lift + added_.surge * z_h_ * u * r +
              damping + out.roll_wave + out.roll_restoring;
-  // Yaw fixed: the rudder and the integral are held (rates 0, as initialised).
-  if (options_.yaw_fixed) return out;
+  // Yaw fixed or rudder held: the rudder and the integral are held (rates 0, as initialised).
+  if (options_.yaw_fixed || options_.rudder_held) return out;
   if (!frozen_ && !pid_)
     out.rudder_rate =
         (limited(rudder_command(chi, r, S(p[kCourse]))) - delta) / autopilot_.time_constant;
