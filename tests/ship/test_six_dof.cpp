@@ -56,7 +56,8 @@ cont::Vec generic_state(std::mt19937& rng) {
 
 TEST(SixDof, StateAndRadiation) {
   const SixDof& m = model();
-  EXPECT_EQ(m.dim(), 12 + m.heave_radiation().memory.order() + m.pitch_radiation().memory.order());
+  EXPECT_EQ(m.dim(), 12 + m.heave_radiation().memory.order() + m.pitch_radiation().memory.order() +
+                         2 * m.heave_pitch_radiation().memory.order());
   EXPECT_EQ(static_cast<int>(m.state_names().size()), m.dim());
   for (const ship::RadiationModel* r : {&m.heave_radiation(), &m.pitch_radiation()}) {
     EXPECT_GT(r->added_mass_infinity, 0.0);
@@ -72,6 +73,37 @@ TEST(SixDof, StateAndRadiation) {
             << " (fit errors " << m.heave_radiation().memory.fit_error << ", "
             << m.pitch_radiation().memory.fit_error << "; samples up to "
             << m.heave_radiation().omega.back() << " rad/s)\n";
+}
+
+// The heave-pitch coupling kernel K35 = K53 of the (fore-aft asymmetric) seiner: a stable fit
+// within the target, and the matrix [K33 K35; K35 K55] passive on the sampled band both in the
+// strip-theory samples and in the fits. (Its place in the equations is checked by
+// HeaveAndPitchModesOfTheLinearisedModel, where s K35(s) enters det D(s). K35(t) is not compared
+// with the cosine transform of B35: the samples stop at the first irregular frequency, 2.04
+// rad/s, where B35 is still at its largest.)
+TEST(SixDof, HeavePitchCouplingMemory) {
+  const SixDof& m = model();
+  const ship::RadiationModel &rh = m.heave_radiation(), &rp = m.pitch_radiation(),
+                             &rc = m.heave_pitch_radiation();
+  ASSERT_GT(rc.memory.order(), 0);
+  EXPECT_TRUE(rc.memory.stable());
+  EXPECT_LE(rc.memory.fit_error, m.options().memory_fit_error);
+  EXPECT_EQ(rc.added_mass_infinity, m.heave_pitch_added_mass());
+  double worst_samples = 1e300, worst_fit = 1e300;
+  for (std::size_t k = 0; k < rc.omega.size(); ++k) {
+    worst_samples =
+        std::min(worst_samples, rh.damping[k] * rp.damping[k] - rc.damping[k] * rc.damping[k]);
+    const double w = rc.omega[k];
+    const double a = rh.memory.transfer(w).real(), d = rp.memory.transfer(w).real(),
+                 b = rc.memory.transfer(w).real();
+    worst_fit = std::min(worst_fit, (a * d - b * b) / (rh.damping[k] * rp.damping[k] + 1e-300));
+  }
+  EXPECT_GE(worst_samples, 0.0);  // Cauchy-Schwarz on int b33 [1, -x; -x, x^2] dx
+  EXPECT_GT(worst_fit, -0.05);
+  std::cout << "a2-purse-seiner K35: order " << rc.memory.order() << ", fit error "
+            << rc.memory.fit_error << " (samples to " << rc.omega.back()
+            << " rad/s); min over the band of det Re K (samples) " << worst_samples
+            << ", of the fits relative to B33 B55 " << worst_fit << "\n";
 }
 
 TEST(SixDof, JacobianMatchesFiniteDifferences) {
@@ -185,11 +217,13 @@ TEST(SixDof, HeaveAndPitchModesOfTheLinearisedModel) {
   const double c35 = -(hull(0, ht)[2] - hull(0, -ht)[2]) / (2 * ht);
   const double c53 = -(hull(hz, 0)[4] - hull(-hz, 0)[4]) / (2 * hz);
   const double c55 = -(hull(0, ht)[4] - hull(0, -ht)[4]) / (2 * ht);
-  const ship::RadiationModel &rh = m.heave_radiation(), &rp = m.pitch_radiation();
+  const ship::RadiationModel &rh = m.heave_radiation(), &rp = m.pitch_radiation(),
+                             &rc = m.heave_pitch_radiation();
   const double mass = seiner().mass(), a35 = m.heave_pitch_added_mass();
   using C = std::complex<double>;
   const auto kernel = [](const ship::RadiationMemory& r, C s) {
     const int n = r.order();
+    if (n == 0) return C(0.0, 0.0);
     const Eigen::MatrixXcd resolvent =
         (s * Eigen::MatrixXcd::Identity(n, n) - r.A.cast<C>()).inverse();
     return (r.C.cast<C>() * resolvent * r.B.cast<C>())(0, 0);
@@ -198,7 +232,8 @@ TEST(SixDof, HeaveAndPitchModesOfTheLinearisedModel) {
     const C d33 = c33 + s * s * (mass + rh.added_mass_infinity) + s * kernel(rh.memory, s);
     const C d55 =
         c55 + s * s * (m.pitch_inertia() + rp.added_mass_infinity) + s * kernel(rp.memory, s);
-    return d33 * d55 - (c35 + s * s * a35) * (c53 + s * s * a35);
+    const C d35 = s * s * a35 + s * kernel(rc.memory, s);  // K35 = K53 (zero speed)
+    return d33 * d55 - (c35 + d35) * (c53 + d35);
   };
   // Undamped heave natural frequency from the sampled A33(w) (linear interpolation, bisection).
   const auto a33 = [&](double w) {

@@ -153,7 +153,7 @@ bool RadiationMemory::stable() const {
 RadiationMemory fit_radiation_memory(const std::vector<double>& omega,
                                      const std::vector<double>& added_mass,
                                      const std::vector<double>& damping, double added_mass_infinity,
-                                     double target_error, int max_order) {
+                                     double target_error, int max_order, bool require_passive) {
   const std::size_t m = omega.size();
   if (added_mass.size() != m || damping.size() != m)
     throw std::invalid_argument("fit_radiation_memory: samples of different sizes");
@@ -195,13 +195,15 @@ RadiationMemory fit_radiation_memory(const std::vector<double>& omega,
     r = solve_levy(s, K, w_fixed, n, &q);
     const double e = fit_error(r, s, K);
     const bool p = passive(r);
-    // The best so far: passive before non-passive, then the smaller error.
-    if ((p && !best_passive) || (p == best_passive && e < best_error)) {
+    // The best so far: passive before non-passive (if required), then the smaller error.
+    const bool rank = require_passive ? p : false,
+               best_rank = require_passive ? best_passive : false;
+    if ((rank && !best_rank) || (rank == best_rank && e < best_error)) {
       best_error = e;
       best = r;
       best_passive = p;
     }
-    if (e <= target_error && p) break;
+    if (e <= target_error && (p || !require_passive)) break;
   }
   // Back to s: P(s/w0)/Q(s/w0) = (w0^n P(s/w0)) / (w0^n Q(s/w0)), monic again.
   const int n = static_cast<int>(best.q.size()) - 1;

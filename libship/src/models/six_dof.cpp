@@ -1,6 +1,8 @@
 #include "ship/models/six_dof.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 #include "cont/core/errors.hpp"
@@ -112,6 +114,7 @@ SixDof::SixDof(const Ship& ship, const SixDofOptions& options)
       if (!heave_.omega.empty()) {  // its neighbour too: the spike has a width
         heave_.omega.pop_back(), heave_.added_mass.pop_back(), heave_.damping.pop_back();
         pitch_.omega.pop_back(), pitch_.added_mass.pop_back(), pitch_.damping.pop_back();
+        coupling_.omega.pop_back(), coupling_.added_mass.pop_back(), coupling_.damping.pop_back();
       }
       break;
     }
@@ -121,6 +124,9 @@ SixDof::SixDof(const Ship& ship, const SixDofOptions& options)
     pitch_.omega.push_back(omega);
     pitch_.added_mass.push_back(integrate(s, false, 2));
     pitch_.damping.push_back(integrate(s, true, 2));
+    coupling_.omega.push_back(omega);
+    coupling_.added_mass.push_back(-integrate(s, false, 1));
+    coupling_.damping.push_back(-integrate(s, true, 1));
   }
   if (heave_.omega.size() < static_cast<std::size_t>(2 * options.memory_max_order + 1))
     throw cont::NumericalError(
@@ -130,6 +136,56 @@ SixDof::SixDof(const Ship& ship, const SixDofOptions& options)
             " rad/s leaves too few samples for the fit");
   heave_.memory = fitted("heave", heave_, options);
   pitch_.memory = fitted("pitch", pitch_, options);
+  coupling_.added_mass_infinity = a35_;
+  if (options.memory_coupling) fit_coupling(options);
+}
+
+// K35 = K53: left out below 1e-3 of the diagonal kernels' geometric mean (a fore-aft symmetric
+// hull), else a stable fit within the target whose 2 x 2 matrix with K33, K55 is passive.
+void SixDof::fit_coupling(const SixDofOptions& o) {
+  const auto samples = [](const RadiationModel& r) {
+    std::vector<std::complex<double>> k;
+    for (std::size_t i = 0; i < r.omega.size(); ++i)
+      k.emplace_back(r.damping[i], r.omega[i] * (r.added_mass[i] - r.added_mass_infinity));
+    return k;
+  };
+  const auto largest = [](const std::vector<std::complex<double>>& k) {
+    double m = 0.0;
+    for (const auto& v : k) m = std::max(m, std::abs(v));
+    return m;
+  };
+  const double k33 = largest(samples(heave_)), k55 = largest(samples(pitch_));
+  const double k35 = largest(samples(coupling_));
+  if (!(k35 > 1e-3 * std::sqrt(k33 * k55))) return;
+  RadiationMemory m =
+      fit_radiation_memory(coupling_.omega, coupling_.added_mass, coupling_.damping,
+                           coupling_.added_mass_infinity, o.memory_fit_error, o.memory_max_order,
+                           /*require_passive=*/false);
+  if (!m.stable() || !(m.fit_error <= o.memory_fit_error))
+    throw cont::NumericalError("six-dof radiation memory",
+                               "no stable fit of the heave-pitch coupling kernel K35 within " +
+                                   std::to_string(o.memory_fit_error) + " up to order " +
+                                   std::to_string(o.memory_max_order) + " (best: order " +
+                                   std::to_string(m.order()) + ", error " +
+                                   std::to_string(m.fit_error) + ")");
+  // Passivity of [K33 K35; K35 K55]: Re K^ positive semi-definite over the sampled band, with
+  // the slack of the scalar check (1e-3 of the largest samples). Above the band the three fits
+  // are extrapolations that decay at their own rates (the coupling slowest), and the matrix
+  // can lose definiteness there (a2-purse-seiner: above 1.8 w_max, by 1e-3 of K33 K55) while
+  // each diagonal kernel stays passive; the linearised heave-pitch block is checked stable in
+  // the tests (SixDof.HeaveAndPitchModesOfTheLinearisedModel).
+  const double w_max = coupling_.omega.back();
+  for (int j = 1; j <= 1000; ++j) {
+    const double w = w_max * j / 1000.0;
+    const double a = heave_.memory.transfer(w).real(), d = pitch_.memory.transfer(w).real();
+    const double b = m.transfer(w).real();
+    if (a * d - b * b < -1e-3 * k33 * k55)
+      throw cont::NumericalError(
+          "six-dof radiation memory",
+          "the fitted heave-pitch kernels are not passive at omega " + std::to_string(w) +
+              " rad/s (Re K33 Re K55 - Re K35^2 = " + std::to_string(a * d - b * b) + ")");
+  }
+  coupling_.memory = std::move(m);
 }
 
 std::vector<std::string> SixDof::state_names() const {
@@ -139,6 +195,10 @@ std::vector<std::string> SixDof::state_names() const {
     names.push_back("s_heave_" + std::to_string(i + 1));
   for (int i = 0; i < pitch_.memory.order(); ++i)
     names.push_back("s_pitch_" + std::to_string(i + 1));
+  for (int i = 0; i < coupling_.memory.order(); ++i)
+    names.push_back("s_heave_by_pitch_" + std::to_string(i + 1));
+  for (int i = 0; i < coupling_.memory.order(); ++i)
+    names.push_back("s_pitch_by_heave_" + std::to_string(i + 1));
   if (manoeuvring_.pid()) names.push_back("chi_error_integral");
   return names;
 }

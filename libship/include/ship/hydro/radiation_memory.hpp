@@ -47,11 +47,15 @@ struct RadiationMemory {
   bool stable() const;                                // every eigenvalue of A has Re < 0
 };
 
-/// Fits K^(i w_k) = B_k + i w_k (A_k - A_inf) on the samples (w_k > 0). Throws
+/// Fits K^(i w_k) = B_k + i w_k (A_k - A_inf) on the samples (w_k > 0). A coupling kernel
+/// (K35 of heave and pitch) need not be passive by itself: `require_passive` = false stops at the
+/// first order within the target whatever the sign of Re K^ (passivity is then the concern of
+/// the matrix of kernels, e.g. SixDof). Throws
 /// std::invalid_argument for fewer samples than 2 max_order + 1 or non-positive frequencies.
 RadiationMemory fit_radiation_memory(const std::vector<double>& omega,
                                      const std::vector<double>& added_mass,
                                      const std::vector<double>& damping, double added_mass_infinity,
-                                     double target_error = 0.05, int max_order = 10);
+                                     double target_error = 0.05, int max_order = 10,
+                                     bool require_passive = true);
 
 }  // namespace ship

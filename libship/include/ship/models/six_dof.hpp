@@ -59,10 +59,14 @@
 //     A33 = int a33, A35 = -int x a33, A55 = int x^2 a33;
 //   memory: the kernels K33(t), K55(t) of the same sections' damping, each fitted by a stable,
 //   passive state-space system (hydro/radiation_memory.hpp), at frequencies below the first
-//   irregular frequency of the sections (flagged by the energy check and left out). The
-//   heave-pitch coupling of the memory (K35) and the forward-speed terms of STF are left out:
-//   at zero speed K35 vanishes for a fore-aft symmetric hull; for real hulls it is the next
-//   term.
+//   irregular frequency of the sections (flagged by the energy check and left out), and the
+//   coupling K35(t) = K53(t) (zero speed: B35 = B53 = -int x b33, A35(w) = -int x a33) by a
+//   stable system of its own (SixDofOptions::memory_coupling), run twice: driven by the pitch
+//   rate for the heave force and by the heave rate for the pitch moment. A coupling kernel need
+//   not be passive; the 2 x 2 matrix of kernels must be, Re K^(i w) positive semi-definite (the
+//   radiation only takes energy out; checked over the sampled band, else NumericalError). A
+//   coupling below 1e-3 of sqrt(max|K^33| max|K^55|) (a fore-aft symmetric hull) is left out. The
+//   forward-speed terms of STF are left out.
 // - Diffraction in heave and pitch (SixDofOptions::diffraction): the relative-motion (long-wave)
 //   approximation of strip theory. A section feels its added mass times the vertical
 //   acceleration of the incident flow following the section, taken at its mean depth
@@ -124,6 +128,7 @@ struct SixDofOptions {
   /// restoring must be Restoring::CalmWater (roll restoring comes from the wetted hull).
   FourDofOptions manoeuvring;
   bool memory = true;  // heave and pitch memory states (false: A_inf only, no wave damping)
+  bool memory_coupling = true;  // the heave-pitch memory K35 = K53 too (with memory; above)
   RollRestoring roll_restoring = RollRestoring::WettedHull;
   double memory_fit_error = 0.05;  // target of each kernel fit (radiation_memory.hpp)
   int memory_max_order = 8;
@@ -155,7 +160,7 @@ class SixDof : public cont::AutoDiffVectorField<SixDof> {
     kHeaveRate = 9,   // w [m/s]
     kPitch = 10,      // theta [rad], + bow up
     kPitchRate = 11,  // q [rad/s]
-    kMemory = 12      // first memory state (heave's, then pitch's)
+    kMemory = 12      // first memory state (heave's, pitch's, then the coupling's two)
   };
   enum ParameterIndex {
     kFn = FourDof::kFn,
@@ -169,7 +174,8 @@ class SixDof : public cont::AutoDiffVectorField<SixDof> {
 
   std::string name() const override { return "six-dof"; }
   int dim() const override {
-    return kMemory + heave_.memory.order() + pitch_.memory.order() + (manoeuvring_.pid() ? 1 : 0);
+    return kMemory + heave_.memory.order() + pitch_.memory.order() + 2 * coupling_.memory.order() +
+           (manoeuvring_.pid() ? 1 : 0);
   }
   const cont::Parameters& parameters() const override { return manoeuvring_.parameters(); }
   std::vector<std::string> state_names() const override;
@@ -189,6 +195,8 @@ class SixDof : public cont::AutoDiffVectorField<SixDof> {
   const WettedHullPressure& wetted_hull() const { return pressure_; }
   const RadiationModel& heave_radiation() const { return heave_; }
   const RadiationModel& pitch_radiation() const { return pitch_; }
+  /// K35 = K53 (order 0 without coupling); added_mass_infinity is A35(inf).
+  const RadiationModel& heave_pitch_radiation() const { return coupling_; }
   double heave_pitch_added_mass() const { return a35_; }  // A35 = A53 (inf) [kg m]
   double pitch_inertia() const { return iyy_; }           // I_yy = I_zz [kg m^2]
   /// The calm-water floating position: heave z and trim theta of the upright ship.
@@ -224,13 +232,15 @@ class SixDof : public cont::AutoDiffVectorField<SixDof> {
                                 const S& heading, const S& amplitude,
                                 std::span<const WaveTrain> sea) const;
 
+  void fit_coupling(const SixDofOptions& o);
+
   SixDofOptions options_;
   FourDof manoeuvring_;
   WettedHullPressure pressure_;
   Attitude calm_;
   double mass_, ixx_, iyy_, izz_, jxx_, jzz_;
   double a35_ = 0.0;
-  RadiationModel heave_, pitch_;
+  RadiationModel heave_, pitch_, coupling_;
   std::vector<DiffractionStrip> diffraction_strips_;  // empty without diffraction
 };
 
@@ -337,11 +347,17 @@ void SixDof::evaluate(double t, const Eigen::Matrix<S, -1, 1>& x, const Eigen::M
   const Wrench6<S> hull = wetted_hull_wrench(x[kHeave], x[kRoll], theta, S(x[kPosition] * lambda),
                                              chi, S(0.5 * p[kSteepness] * lambda), sea);
 
-  // Radiation memory: y = C s, the convolution of the kernel with the velocity.
-  const int nh = heave_.memory.order(), np = pitch_.memory.order();
+  // Radiation memory: y = C s, the convolution of the kernel with the velocity; the coupling's
+  // first copy is driven by q (into the heave force), its second by w (into the pitch moment).
+  const int nh = heave_.memory.order(), np = pitch_.memory.order(), nc = coupling_.memory.order();
+  const int kc = kMemory + nh + np;  // first coupling state
   S memory_heave(0.0), memory_pitch(0.0);
   for (int i = 0; i < nh; ++i) memory_heave += heave_.memory.C[i] * x[kMemory + i];
   for (int i = 0; i < np; ++i) memory_pitch += pitch_.memory.C[i] * x[kMemory + nh + i];
+  for (int i = 0; i < nc; ++i) {
+    memory_heave += coupling_.memory.C[i] * x[kc + i];
+    memory_pitch += coupling_.memory.C[i] * x[kc + nc + i];
+  }
 
   const S s2 = sin(2.0 * theta), c2 = cos(2.0 * theta);
   const S ct = cos(theta), st = sin(theta);
@@ -394,6 +410,15 @@ void SixDof::evaluate(double t, const Eigen::Matrix<S, -1, 1>& x, const Eigen::M
     S d = pitch_.memory.B[i] * q;
     for (int j = 0; j < np; ++j) d += pitch_.memory.A(i, j) * x[kMemory + nh + j];
     f[kMemory + nh + i] = d;
+  }
+  for (int i = 0; i < nc; ++i) {
+    S by_pitch = coupling_.memory.B[i] * q, by_heave = coupling_.memory.B[i] * x[kHeaveRate];
+    for (int j = 0; j < nc; ++j) {
+      by_pitch += coupling_.memory.A(i, j) * x[kc + j];
+      by_heave += coupling_.memory.A(i, j) * x[kc + nc + j];
+    }
+    f[kc + i] = by_pitch;
+    f[kc + nc + i] = by_heave;
   }
   if (manoeuvring_.pid()) f[dim() - 1] = q4.integral_rate;  // the autopilot's integral, last
 }
