@@ -107,6 +107,45 @@ double coefficient_scale(const ship::LewisSection& s, int k, int j) {
   return kRho * b * b * (k == 2 ? b : 1.0) * (j == 2 ? b : 1.0);
 }
 
+// Published intermediate values: the heave added mass and damping of a semicircle of radius R
+// plotted in Faltinsen (1990), Sea Loads on Ships and Offshore Structures, ch. 3 (the classical
+// curves of Ursell 1949, Frank 1967, Vugts 1968), as read from that figure and fitted over
+// x = omega^2 R / g by Bielicki (github.com/pciuh/hydcoef, adm_approx.c, dam_approx.c, 2024):
+//   a33 / (rho pi R^2 / 2) = 0.31969453 e^{0.60779994 x} / x^0.59697270,
+//   b33 / (rho omega pi R^2 / 2) = 2.31912227 e^{-1.85300997 x^0.76217309}.
+// Tolerance 0.05 in both coefficients, set before the comparison: reading a printed graph to a
+// fortieth of its axis, plus the fit. Both of our methods (Ursell's multipoles, Frank's
+// close-fit with 24 segments a side, below its first irregular frequency near x = 1.8).
+TEST(LewisMultipole, SemicircleAgreesWithThePublishedCurves) {
+  const double R = 1.0, area = kPi * R * R / 2;
+  const ship::LewisSection circle = ship::lewis_section(R, R, kPi / 4);
+  const auto contour = ship::semicircle_contour(R, 24);
+  double worst = 0.0;
+  for (double x : {0.25, 0.5, 0.75, 1.0, 1.25, 1.5}) {
+    const double omega = std::sqrt(x * kG / R);
+    const double a_pub = 0.31969453 * std::exp(0.60779994 * x) / std::pow(x, 0.59697270);
+    const double b_pub = 2.31912227 * std::exp(-1.85300997 * std::pow(x, 0.76217309));
+    const auto m = multipole(circle, omega);
+    const auto f = ship::frank_close_fit(contour, omega);
+    const double am = m.added_mass(1, 1) / (kRho * area),
+                 bm = m.damping(1, 1) / (kRho * omega * area);
+    const double af = f.added_mass(1, 1) / (kRho * area),
+                 bf = f.damping(1, 1) / (kRho * omega * area);
+    std::printf(
+        "[ figures ] semicircle x = %.2f: a33 published %.3f, multipole %.3f, close-fit %.3f;"
+        " b33 published %.3f, multipole %.3f, close-fit %.3f\n",
+        x, a_pub, am, af, b_pub, bm, bf);
+    for (double d : {am - a_pub, af - a_pub, bm - b_pub, bf - b_pub})
+      worst = std::max(worst, std::abs(d));
+    EXPECT_NEAR(am, a_pub, 0.05) << x;
+    EXPECT_NEAR(af, a_pub, 0.05) << x;
+    EXPECT_NEAR(bm, b_pub, 0.05) << x;
+    EXPECT_NEAR(bf, b_pub, 0.05) << x;
+  }
+  std::printf("[ figures ] semicircle against the published curves: worst difference %.3f\n",
+              worst);
+}
+
 TEST(LewisMultipole, AgreesWithCloseFitOnLewisForms) {
   // Frank's close-fit method on the Lewis contour, Richardson-extrapolated from 32 and 64
   // segments a side (first order: 2 a(64) - a(32)), against 16 multipoles; all seven
