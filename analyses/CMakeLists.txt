@@ -14,10 +14,10 @@ target_compile_definitions(capsize_analyses PRIVATE
   CAPSIZE_VERSION="${PROJECT_VERSION}"
   CAPSIZE_PLOT_SCRIPT_DIR_BUILD="${PROJECT_SOURCE_DIR}/scripts"
   CAPSIZE_PLOT_SCRIPT_DIR_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/capsize/scripts")
-capsize_target_defaults(capsize_analyses)
+capsize_target_defaults(capsize_analyses UNITY <nlohmann/json.hpp>)
 install(DIRECTORY include/analyses DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 file(GLOB_RECURSE CAPSIZE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(capsize ${CAPSIZE_CLI_SOURCES})
 target_link_libraries(capsize PRIVATE capsize::analyses CLI11::CLI11 nlohmann_json::nlohmann_json)
-capsize_target_defaults(capsize)
+capsize_target_defaults(capsize UNITY <CLI/CLI.hpp> <nlohmann/json.hpp>)

@@ -1,9 +1,13 @@
 # capsize_target_defaults(target): C++20, -Wall -Wextra (optionally -Werror), sanitizers.
 add_library(capsize_build_flags INTERFACE)
 target_compile_options(capsize_build_flags INTERFACE -Wall -Wextra -Wshadow=local -Wnon-virtual-dtor)
-# GCC 12 reports std::string concatenation at -O2 as overlapping memcpy (GCC bug 105651).
+# GCC 12 reports std::string concatenation at -O2 as overlapping memcpy (GCC bug 105651) and,
+# once a unity batch inlines more of it, as a memcpy out of the string's bounds (the same
+# false positive through -Warray-bounds and -Wstringop-overflow, e.g. ship_file.cpp's
+# "..." + std::string + "...").
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(capsize_build_flags INTERFACE -Wno-restrict)
+  target_compile_options(capsize_build_flags INTERFACE -Wno-restrict -Wno-array-bounds
+                         -Wno-stringop-overflow)
 endif()
 if(CAPSIZE_WERROR)
   target_compile_options(capsize_build_flags INTERFACE -Werror)
@@ -26,7 +30,32 @@ if(CAPSIZE_SANITIZE)
   endif()
 endif()
 
+# Build time (CI runs the whole build twice on 2 cores, release and sanitizers):
+# - precompiled headers: half the compile time of a CLI or test file went to parsing the same
+#   Eigen, standard-library, CLI11, JSON and GoogleTest headers (g++ -ftime-report on
+#   cmd_chart.cpp: parsing 57 %); each target precompiles the third-party headers it uses once;
+# - unity builds of the libraries and the CLI: the Eigen instantiations that every file of a
+#   layer shares (LU, eigensolvers, sparse matrices, AutoDiff) are compiled once per batch of
+#   8 files instead of once per file. Names local to a file (anonymous namespaces) must then be
+#   unique within its layer: shared helpers live in one header (cont/core/types.hpp kPi, kNaN;
+#   ship/math/constants.hpp; cont::format_number; ...). The README's Performance section has
+#   the measured times.
+option(CAPSIZE_PRECOMPILE_HEADERS "Precompile the third-party headers of every target" ON)
+option(CAPSIZE_UNITY_BUILD "Compile the libraries and the CLI as unity batches" ON)
+set(CAPSIZE_PCH_COMMON <algorithm> <cmath> <complex> <functional> <limits> <map> <memory>
+    <optional> <sstream> <string> <vector> <Eigen/Dense> <Eigen/Sparse>)
+
+# capsize_target_defaults(target [UNITY] [PCH header...]): C++20, the warning and sanitizer
+# flags, a unity build if UNITY is given, and the common precompiled headers plus the extra
+# ones given (e.g. <gtest/gtest.h>).
 function(capsize_target_defaults target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "UNITY" "" "")
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:capsize_build_flags>)
+  if(CAPSIZE_PRECOMPILE_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${CAPSIZE_PCH_COMMON} ${arg_UNPARSED_ARGUMENTS})
+  endif()
+  if(arg_UNITY AND CAPSIZE_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()

@@ -13,5 +13,9 @@ target_link_libraries(capsize_continuation
           SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixsparse_shared
           SUNDIALS::sunlinsolklu_shared)
-capsize_target_defaults(capsize_continuation)
+capsize_target_defaults(capsize_continuation UNITY)
+# Its multiplier tests differ from orbit_continuation.cpp's under the same names (issue 16: one
+# continuation driver for both); until they are one, it is compiled on its own.
+set_source_files_properties(src/periodic/shooting_continuation.cpp PROPERTIES
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 install(DIRECTORY include/cont DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

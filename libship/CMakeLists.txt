@@ -17,6 +17,6 @@ target_include_directories(capsize_ship PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(capsize_ship PUBLIC capsize::continuation PRIVATE tomlplusplus::tomlplusplus)
-capsize_target_defaults(capsize_ship)
+capsize_target_defaults(capsize_ship UNITY)
 install(DIRECTORY include/ship DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CAPSIZE_SHIP_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/capsize/ships)

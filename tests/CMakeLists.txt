@@ -13,7 +13,7 @@ function(capsize_test_suite name dir)
   target_compile_definitions(${name} PRIVATE
     CAPSIZE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CAPSIZE_CLI="$<TARGET_FILE:capsize>")
-  capsize_target_defaults(${name})
+  capsize_target_defaults(${name} <gtest/gtest.h>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

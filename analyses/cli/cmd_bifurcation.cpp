@@ -33,8 +33,8 @@ namespace capsize_cli {
 
 namespace {
 
-constexpr double kDeg = ship::kPi / 180.0;
 using ship::FourDof;
+using ship::kDeg;
 
 class BifurcationCommand : public Command {
  public:

@@ -46,7 +46,7 @@ namespace capsize_cli {
 
 namespace {
 
-constexpr double kDeg = ship::kPi / 180.0;
+using ship::kDeg;
 
 class BroachingCommand : public Command {
  public:

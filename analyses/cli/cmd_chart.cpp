@@ -39,7 +39,7 @@ namespace capsize_cli {
 
 namespace {
 
-constexpr double kDeg = ship::kPi / 180.0;
+using ship::kDeg;
 
 class ChartCommand : public Command {
  public:

@@ -28,7 +28,7 @@ namespace capsize_cli {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ship::kPi;
 // A section is flagged near an irregular frequency when its pressure damping departs from its
 // radiated-energy damping by more than this (away from them: below 2 % with 12 segments).
 constexpr double kIrregularMismatch = 0.05;

@@ -44,7 +44,7 @@ namespace capsize_cli {
 
 namespace {
 
-constexpr double kDeg = 180.0 / ship::kPi;
+constexpr double kDegreesPerRadian = 1.0 / ship::kDeg;
 
 // "LO:HI" with LO < HI, both numbers.
 std::pair<double, double> parse_interval(const std::string& text, const std::string& flag) {
@@ -245,7 +245,7 @@ class ParametricRollCommand : public Command {
         {"steady_states", nlohmann::json::array()}};
     std::vector<std::string> failures;
     for (const auto& s : states) {
-      nlohmann::json j = {{"averaged_amplitude_deg", s.amplitude * kDeg},
+      nlohmann::json j = {{"averaged_amplitude_deg", s.amplitude * kDegreesPerRadian},
                           {"averaged_phase", s.phase},
                           {"averaged_stable", s.stable()}};
       const double w = tuning * c.natural_frequency;
@@ -264,7 +264,7 @@ class ParametricRollCommand : public Command {
         const auto orbit = cont::correct_periodic_orbit(exact, guess, {}, 2);
         double mx = 0;
         for (int k = 0; k <= 800; ++k) mx = std::max(mx, std::abs(orbit(k / 800.0)[0]));
-        j["exact_amplitude_deg"] = mx * kDeg;
+        j["exact_amplitude_deg"] = mx * kDegreesPerRadian;
         j["exact_unstable_multipliers"] = orbit.floquet.unstable;
         nlohmann::json mu = nlohmann::json::array();
         for (Eigen::Index i = 0; i < orbit.floquet.values.size(); ++i)
@@ -318,9 +318,9 @@ class ParametricRollCommand : public Command {
                            const analyses::SteadyAmplitudeCurves& curves) {
     const auto rows = [&](const analyses::AmplitudeCurve& c, const std::string& kind, int id) {
       for (std::size_t i = 0; i < c.parameter.size(); ++i) {
-        csv << panel << c.method << kind << id << c.parameter[i] << c.amplitude[i] * kDeg
-            << c.first_harmonic[i] * kDeg << (c.unstable[i] == 0 ? 1 : 0) << c.unstable[i]
-            << c.label[i];
+        csv << panel << c.method << kind << id << c.parameter[i]
+            << c.amplitude[i] * kDegreesPerRadian << c.first_harmonic[i] * kDegreesPerRadian
+            << (c.unstable[i] == 0 ? 1 : 0) << c.unstable[i] << c.label[i];
         csv.end_row();
       }
     };
@@ -401,7 +401,7 @@ class ParametricRollCommand : public Command {
       double m = 0;
       for (const auto& curve : v)
         for (double a : curve.amplitude) m = std::max(m, a);
-      return m * kDeg;
+      return m * kDegreesPerRadian;
     };
     results["steady_amplitude"] = {{"gm_variation", c.gm_variation},
                                    {"max_amplitude_deg_averaging", max_of(in_tuning.averaged)},
@@ -409,7 +409,7 @@ class ParametricRollCommand : public Command {
 
     // (c) Roll amplitude map over Fn and heading.
     std::vector<double> heading_rad;
-    for (double h : headings.values) heading_rad.push_back(h / kDeg);
+    for (double h : headings.values) heading_rad.push_back(h / kDegreesPerRadian);
     const double t2 = clock.seconds();
     const auto map =
         analyses::roll_amplitude_map(ship, c, lambda_over_l, froude.values, heading_rad);
@@ -417,7 +417,8 @@ class ParametricRollCommand : public Command {
     double map_max = 0;
     std::size_t unbounded = 0;
     for (std::size_t k = 0; k < map.amplitude.size(); ++k) {
-      if (std::isfinite(map.amplitude[k])) map_max = std::max(map_max, map.amplitude[k] * kDeg);
+      if (std::isfinite(map.amplitude[k]))
+        map_max = std::max(map_max, map.amplitude[k] * kDegreesPerRadian);
       if (map.regime[k] == 3.0) ++unbounded;
     }
     results["amplitude_map"] = {{"max_amplitude_deg", map_max},
@@ -465,7 +466,7 @@ class ParametricRollCommand : public Command {
         analyses::GridTable m{
             "froude_number", "heading_deg", map.froude_number, headings.values, {}};
         std::vector<double> amp_deg;
-        for (double a : map.amplitude) amp_deg.push_back(a * kDeg);
+        for (double a : map.amplitude) amp_deg.push_back(a * kDegreesPerRadian);
         m.add_field("encounter_frequency", map.encounter_frequency);
         m.add_field("tuning", map.tuning);
         m.add_field("gm_variation", map.gm_variation);

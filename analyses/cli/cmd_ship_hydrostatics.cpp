@@ -25,7 +25,7 @@ namespace capsize_cli {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using ship::kDeg;
 
 struct Curve {
   std::string name;  // calm, crest, trough

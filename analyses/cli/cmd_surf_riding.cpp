@@ -52,7 +52,7 @@ namespace {
 
 constexpr const char* kGridCsv = "surf_riding_threshold.csv";
 constexpr const char* kChartPng = "surf_riding_threshold.png";
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using cont::kNaN;
 
 // One case of --method exact|both|simulation: the exact (or simulated) threshold, and for
 // `both` the Melnikov value beside it.

@@ -39,8 +39,8 @@ namespace capsize_cli {
 
 namespace {
 
-constexpr double kDeg = ship::kPi / 180.0;
 using analyses::Checkpoint;
+using ship::kDeg;
 
 // A height's case as a checkpoint record and back, exactly (NaN as null).
 nlohmann::json optional_number(const std::optional<double>& v) {

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "ship/definition/ship_file.hpp"
+#include "ship/math/constants.hpp"
 #include "ship/waves/irregular_wave.hpp"
 
 namespace ship {

@@ -15,7 +15,7 @@ namespace analyses {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using cont::kNaN;
 
 void check_height(const ship::Ship& ship, double height, const HeightWaveLaw& law) {
   if (!(height > 0.0) || !std::isfinite(height))

@@ -18,24 +18,17 @@ namespace analyses {
 namespace {
 
 using ship::FourDof;
-constexpr const char* kAlgorithm = "broaching threshold";
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kBroachingThreshold = "broaching threshold";
+using cont::kNaN;
 constexpr double kSaddleRadius = 0.02;                   // scaled, as for the surge equation
 constexpr double kCourseStep = 5.0 * ship::kPi / 180.0;  // of the continuation in chi_c
 
 void check_case(double course, double steepness) {
   if (!(std::abs(course) < 0.5 * ship::kPi))
-    throw cont::InputError(kAlgorithm, "chi_c", "must be within (-90, 90) deg (following seas)");
+    throw cont::InputError(kBroachingThreshold, "chi_c",
+                           "must be within (-90, 90) deg (following seas)");
   if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
-    throw cont::InputError(kAlgorithm, "steepness", "must be in (0, 1/7)");
-}
-
-cont::Vec parameters_at(const FourDof& model, double fn, double course, double steepness) {
-  cont::Vec p = model.parameters().defaults();
-  p[FourDof::kFn] = fn;
-  p[FourDof::kCourse] = course;
-  p[FourDof::kSteepness] = steepness;
-  return p;
+    throw cont::InputError(kBroachingThreshold, "steepness", "must be in (0, 1/7)");
 }
 
 // d xi_G / dt [m/s]: the ship's speed relative to the wave along its direction.
@@ -48,7 +41,7 @@ double relative_speed(const FourDof& model, const cont::Vec& x) {
 SurfRidingPoint crest_saddle(const FourDof& model, const cont::Vec& q) {
   const auto pair = surf_riding_equilibria(model, q);
   if (!pair || !pair->crest)
-    throw cont::NumericalError(kAlgorithm,
+    throw cont::NumericalError(kBroachingThreshold,
                                "no crest-side surf-riding equilibrium at Fn " +
                                    std::to_string(q[FourDof::kFn]) + ", chi_c " +
                                    std::to_string(q[FourDof::kCourse] * 180 / ship::kPi) + " deg");
@@ -125,6 +118,14 @@ cont::ConnectionSearch threshold_search(const FourDof& model, const cont::Vec& p
 
 }  // namespace
 
+cont::Vec four_dof_parameters(const FourDof& model, double fn, double course, double steepness) {
+  cont::Vec p = model.parameters().defaults();
+  p[FourDof::kFn] = fn;
+  p[FourDof::kCourse] = course;
+  p[FourDof::kSteepness] = steepness;
+  return p;
+}
+
 cont::Vec broaching_state_scale(const FourDof& model) {
   const double c = model.celerity(), rate = c / model.length();
   cont::Vec s = cont::Vec::Ones(model.dim());
@@ -151,13 +152,14 @@ struct CaseSearch {
 CaseSearch case_search(const FourDof& model, double course, double steepness,
                        const BroachingSettings& settings) {
   CaseSearch c;
-  c.p = parameters_at(model, 0.0, course, steepness);
+  c.p = four_dof_parameters(model, 0.0, course, steepness);
   c.range = surf_riding_range(model, c.p);
   const double fn_start = std::isfinite(c.range.lower) ? c.range.lower : c.range.celerity / 200.0;
   c.p[FourDof::kFn] = c.range.celerity;
   if (!std::isfinite(model.propeller_rate(c.p)))
-    throw cont::NumericalError(kAlgorithm, "no propeller rate gives the celerity's Froude number " +
-                                               std::to_string(c.range.celerity));
+    throw cont::NumericalError(
+        kBroachingThreshold,
+        "no propeller rate gives the celerity's Froude number " + std::to_string(c.range.celerity));
   const double width = c.range.celerity - fn_start;
   c.lo = fn_start + 1e-3 * width;
   c.hi = c.range.celerity - 1e-3 * width;
@@ -251,7 +253,7 @@ BroachingThreshold bracket_then_bvp(const FourDof& model, double course, double 
     b = cont::bracket_connection(field, c.p, search, c.lo, c.hi, c.bracket);
   } catch (const cont::InputError& e) {
     // The same fate at both ends: a threshold outside (lo, hi), not a bad input.
-    throw cont::NumericalError(kAlgorithm, e.what());
+    throw cont::NumericalError(kBroachingThreshold, e.what());
   }
   const cont::ThresholdBracket& br = b.bracket;
   record_bracket(br, out);
@@ -277,9 +279,9 @@ BroachingThreshold bracket_then_bvp(const FourDof& model, double course, double 
     const double fn = orbit.parameters[FourDof::kFn];
     const double slack = 0.1 * br.width() + 1e-8 * (1.0 + std::abs(fn));
     if (!(fn >= br.lo - slack && fn <= br.hi + slack))
-      throw cont::NumericalError(
-          kAlgorithm, "the BVP's Fn " + std::to_string(fn) +
-                          " lies outside the bracket (T = " + std::to_string(orbit.T) + " s)");
+      throw cont::NumericalError(kBroachingThreshold, "the BVP's Fn " + std::to_string(fn) +
+                                                          " lies outside the bracket (T = " +
+                                                          std::to_string(orbit.T) + " s)");
     out.fn_cr = fn;
     out.orbit = orbit;
     out.truncation_time = orbit.T;
@@ -314,7 +316,8 @@ BroachingThreshold certified(const FourDof& model, const cont::ConnectingOrbit& 
       break;
     } catch (const cont::InputError&) {
       if (lo == c.lo && hi == c.hi)
-        throw cont::NumericalError(kAlgorithm, "the same fate at both ends of the search range");
+        throw cont::NumericalError(kBroachingThreshold,
+                                   "the same fate at both ends of the search range");
     }
   }
   // The continued orbit keeps the truncation time of the symmetric one, which off the
@@ -361,9 +364,9 @@ BroachingThreshold broaching_threshold(const FourDof& model, double course, doub
                                        const BroachingSettings& settings) {
   check_case(course, steepness);
   if (!(settings.certificate_radius >= 0.0 && settings.certificate_radius < 1e-2))
-    throw cont::InputError(kAlgorithm, "certificate_radius", "must be in [0, 1e-2)");
+    throw cont::InputError(kBroachingThreshold, "certificate_radius", "must be in [0, 1e-2)");
   if (model.frozen_rudder())
-    throw cont::InputError(kAlgorithm, "model", "needs the autopilot variant of FourDof");
+    throw cont::InputError(kBroachingThreshold, "model", "needs the autopilot variant of FourDof");
   // At chi_c = 0 the connection lies in the symmetric subspace (v = chi = r = phi = p = delta
   // = 0): the lateral modes, the roll mode with its weak damping included, are not excited,
   // and bracket and BVP are quick. Off it, the orbit is continued in chi_c from there
@@ -401,7 +404,7 @@ BroachingThreshold broaching_threshold_from(const FourDof& model,
     out.fate_lo.clear();
     out.fate_hi.clear();
     const SurfRidingRange range =
-        surf_riding_range(model, parameters_at(model, 0.0, course, steepness));
+        surf_riding_range(model, four_dof_parameters(model, 0.0, course, steepness));
     out.fn_existence = range.lower;
     out.fn_celerity = range.celerity;
     return out;
@@ -418,7 +421,7 @@ std::vector<BroachingThreshold> broaching_threshold_line(const FourDof& model,
   std::vector<BroachingThreshold> out;
   if (courses.empty() || steepness.empty()) return out;
   if (courses.size() > 1 && steepness.size() > 1)
-    throw cont::InputError(kAlgorithm, "line", "vary either the course or the steepness");
+    throw cont::InputError(kBroachingThreshold, "line", "vary either the course or the steepness");
   for (double c : courses)
     for (double s : steepness) check_case(c, s);
   out.push_back(broaching_threshold(model, courses.front(), steepness.front(), settings));
@@ -454,7 +457,7 @@ std::vector<BroachingThreshold> broaching_threshold_line(const FourDof& model,
     t.steepness = along_course ? steepness.front() : steepness[j];
     t.lambda_over_l = out.front().lambda_over_l;
     const SurfRidingRange range =
-        surf_riding_range(model, parameters_at(model, 0.0, t.course, t.steepness));
+        surf_riding_range(model, four_dof_parameters(model, 0.0, t.course, t.steepness));
     t.fn_existence = range.lower;
     t.fn_celerity = range.celerity;
     t.bracket_lo = t.bracket_hi = kNaN;
@@ -479,13 +482,13 @@ BroachingThresholdCurve broaching_threshold_curve(const FourDof& model, double c
   check_case(course, steepness_from);
   check_case(course, steepness_to);
   if (steepness_from == steepness_to)
-    throw cont::InputError(kAlgorithm, "steepness", "the curve needs two different ends");
+    throw cont::InputError(kBroachingThreshold, "steepness", "the curve needs two different ends");
   BroachingThresholdCurve out;
   out.start = broaching_threshold(model, course, steepness_from, settings);
   // A continued orbit farther than bvp_tolerance from its bracket is still a connecting orbit
   // (its truncation error is larger): the curve starts from it, and says so (start.bvp false).
   if (out.start.orbit.values.size() == 0)
-    throw cont::NumericalError(kAlgorithm,
+    throw cont::NumericalError(kBroachingThreshold,
                                "no connecting orbit to continue: " + out.start.bvp_failure);
   cont::ConnectionCurveSettings cs;
   cs.arclength.parameter_min = std::min(steepness_from, steepness_to);

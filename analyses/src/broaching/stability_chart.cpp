@@ -15,16 +15,8 @@ namespace analyses {
 
 namespace {
 
+using cont::kNaN;
 using ship::FourDof;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-cont::Vec parameters_at(const FourDof& model, double fn, double course, double steepness) {
-  cont::Vec p = model.parameters().defaults();
-  p[FourDof::kFn] = fn;
-  p[FourDof::kCourse] = course;
-  p[FourDof::kSteepness] = steepness;
-  return p;
-}
 
 // The changes of the number of unstable eigenvalues along points [first, last) of a branch, at
 // the located Hopf point between two points if there is one, else at the mean Fn of the two.
@@ -92,7 +84,7 @@ ChartColumn chart_column(const FourDof& model, double course, double fn_max, dou
   ChartColumn col;
   col.course = course;
   col.fn_broaching = kNaN;
-  cont::Vec p = parameters_at(model, 0.0, course, steepness);
+  cont::Vec p = four_dof_parameters(model, 0.0, course, steepness);
   const SurfRidingRange range = surf_riding_range(model, p);
   col.fn_celerity = range.celerity;
   col.fn_fold = kNaN;

@@ -14,7 +14,7 @@ namespace analyses {
 
 namespace {
 
-constexpr const char* kSource = "worst case";
+constexpr const char* kWorstCase = "worst case";
 
 struct Search {
   const ship::Ship* ship = nullptr;
@@ -52,7 +52,7 @@ struct Search {
       if (found == symmetric.end())
         found = symmetric.emplace(lambda, broaching_threshold(m, 0.0, steepness, b)).first;
       e.fn_cr = broaching_threshold_from(m, found->second, course, b).fn_cr;
-      if (!std::isfinite(e.fn_cr)) throw cont::NumericalError(kSource, "no threshold");
+      if (!std::isfinite(e.fn_cr)) throw cont::NumericalError(kWorstCase, "no threshold");
     } catch (const cont::NumericalError&) {
       e.fn_cr = 1.0;
       e.failed = true;
@@ -93,13 +93,13 @@ WorstCase worst_broaching_condition(const ship::Ship& ship, double steepness,
   const WorstCaseSettings& s = settings;
   if (!(s.course_min <= s.course_max) || !(std::abs(s.course_min) < 0.5 * ship::kPi) ||
       !(std::abs(s.course_max) < 0.5 * ship::kPi))
-    throw cont::InputError(kSource, "chi_c", "range must be ordered and within (-90, 90) deg");
+    throw cont::InputError(kWorstCase, "chi_c", "range must be ordered and within (-90, 90) deg");
   if (!(s.lambda_min > 0.0 && s.lambda_min <= s.lambda_max))
-    throw cont::InputError(kSource, "lambda_over_l", "range must be ordered and > 0");
+    throw cont::InputError(kWorstCase, "lambda_over_l", "range must be ordered and > 0");
   if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
-    throw cont::InputError(kSource, "steepness", "must be in (0, 1/7)");
+    throw cont::InputError(kWorstCase, "steepness", "must be in (0, 1/7)");
   if (s.max_evaluations < 1)
-    throw cont::InputError(kSource, "max_evaluations", "must be at least 1");
+    throw cont::InputError(kWorstCase, "max_evaluations", "must be at least 1");
   Search search;
   search.ship = &ship;
   search.steepness = steepness;
@@ -151,7 +151,8 @@ WorstCase worst_broaching_condition(const ship::Ship& ship, double steepness,
                            return a.fn_cr < b.fn_cr;
                          });
     if (it == search.history.end() || it->failed)
-      throw cont::NumericalError(kSource, "no condition in the ranges has a broaching threshold");
+      throw cont::NumericalError(kWorstCase,
+                                 "no condition in the ranges has a broaching threshold");
     x.clear();
     if (search.course_free) x.push_back(it->course);
     if (search.lambda_free) x.push_back(it->lambda_over_l);

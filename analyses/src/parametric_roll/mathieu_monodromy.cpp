@@ -5,7 +5,7 @@
 namespace analyses {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using cont::kPi;
 }
 
 int MonodromySettings::steps(double tuning, double gm_variation) const {

@@ -16,8 +16,8 @@ namespace analyses {
 
 namespace {
 
+using cont::kPi;
 using ship::Roll1Dof;
-constexpr double kPi = 3.14159265358979323846;
 
 std::string number(double v) {
   std::ostringstream os;

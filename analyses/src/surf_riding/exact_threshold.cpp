@@ -21,7 +21,7 @@ namespace analyses {
 
 namespace {
 
-constexpr const char* kAlgorithm = "exact surf-riding threshold";
+constexpr const char* kExactThreshold = "exact surf-riding threshold";
 
 // ship::Surge1Dof on one grid line (lambda fixed): the same equations with the Froude-Krylov
 // amplitude precomputed, f = f1 H (f is linear in the wave height), instead of the hull
@@ -109,7 +109,7 @@ ExactThreshold exact_surf_riding_threshold(const ship::Ship& ship, const ship::R
   const double c = out.celerity, f = out.surge_force_amplitude;
   out.fn_celerity = balance.froude_number(c);
   if (!(f > 0))
-    throw cont::NumericalError(kAlgorithm, "the wave exerts no surge force on the hull");
+    throw cont::NumericalError(kExactThreshold, "the wave exerts no surge force on the hull");
   const M model(ship);
   cont::Vec p(3);
   p[M::kFn] = out.fn_celerity;
@@ -132,7 +132,8 @@ ExactThreshold exact_surf_riding_threshold(const ship::Ship& ship, const ship::R
   search.shift << -1.0, 0.0;  // the same saddle one wavelength back
   auto equilibria_at = [&model, &balance, c, f](const cont::Vec& q) {
     const auto e = surf_riding_equilibria(balance, c, f, model.propeller_rate(q));
-    if (!e) throw cont::NumericalError(kAlgorithm, "no surf-riding equilibria at the trial Fn");
+    if (!e)
+      throw cont::NumericalError(kExactThreshold, "no surf-riding equilibria at the trial Fn");
     return *e;
   };
   search.source_guess_at = [equilibria_at, c](const cont::Vec& q) {
@@ -191,7 +192,7 @@ ExactThreshold exact_surf_riding_threshold(const ship::Ship& ship, const ship::R
     t = cont::connection_threshold(model, p, search, lo, hi, bracket, bvp);
   } catch (const cont::InputError& e) {
     // Both ends give the same fate: not a bad input of the user, a threshold outside (lo, hi).
-    throw cont::NumericalError(kAlgorithm, e.what());
+    throw cont::NumericalError(kExactThreshold, e.what());
   }
   out.fn_cr = t.parameter;
   out.bracket_lo = t.bracket.bracket.lo;

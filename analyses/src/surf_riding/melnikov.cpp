@@ -13,7 +13,7 @@ namespace analyses {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using cont::kNaN;
 
 // The positive root of a n^2 + b n + c0 = 0 when a > 0 and c0 < 0 (then it is unique: the
 // product of the roots is c0/a < 0), written without cancellation; NaN otherwise.

@@ -19,7 +19,7 @@
 namespace analyses {
 
 namespace {
-constexpr const char* kAlgorithm = "simulated surf-riding threshold";
+constexpr const char* kSimulatedThreshold = "simulated surf-riding threshold";
 }
 
 SimulatedThreshold simulated_surf_riding_threshold(const ship::Ship& ship,
@@ -30,14 +30,15 @@ SimulatedThreshold simulated_surf_riding_threshold(const ship::Ship& ship,
   out.lambda_over_l = wave.length / ship.length();
   out.steepness = wave.steepness();
   check_wave(out.lambda_over_l, out.steepness, "wave");
-  if (!(settings.tolerance > 0)) throw cont::InputError(kAlgorithm, "tolerance", "must be > 0");
+  if (!(settings.tolerance > 0))
+    throw cont::InputError(kSimulatedThreshold, "tolerance", "must be > 0");
   const SurgeForceBalance balance = surge_force_balance(ship);
   out.celerity = wave.celerity();
   out.surge_force_amplitude = ship::surge_force_amplitude(ship, wave);
   const double c = out.celerity, f = out.surge_force_amplitude;
   out.fn_celerity = balance.froude_number(c);
   if (!(f > 0))
-    throw cont::NumericalError(kAlgorithm, "the wave exerts no surge force on the hull");
+    throw cont::NumericalError(kSimulatedThreshold, "the wave exerts no surge force on the hull");
   const M model(ship);
   cont::Vec p(3);
   p[M::kFn] = out.fn_celerity;
@@ -56,7 +57,8 @@ SimulatedThreshold simulated_surf_riding_threshold(const ship::Ship& ship,
   auto run = [&](double fn) {
     p[M::kFn] = fn;
     const auto e = surf_riding_equilibria(balance, c, f, model.propeller_rate(p));
-    if (!e) throw cont::NumericalError(kAlgorithm, "no surf-riding equilibria at the trial Fn");
+    if (!e)
+      throw cont::NumericalError(kSimulatedThreshold, "no surf-riding equilibria at the trial Fn");
     const double xi_s = e->second.xi_over_lambda, xi_t = e->first.xi_over_lambda;
     cont::Vec x0(2);
     x0 << xi_s, fn * sqrt_gl;
@@ -87,7 +89,7 @@ SimulatedThreshold simulated_surf_riding_threshold(const ship::Ship& ship,
       os.precision(12);
       os << "the run at Fn = " << fn << " is neither captured nor overtaken after "
          << settings.max_encounters << " wave periods";
-      throw cont::NumericalError(kAlgorithm, os.str());
+      throw cont::NumericalError(kSimulatedThreshold, os.str());
     }
     const bool captured = traj.events[*traj.terminal_event].index == 0;
     return cont::GapSample{fn, captured ? -1.0 : 1.0, captured ? -1 : +1,
@@ -98,10 +100,10 @@ SimulatedThreshold simulated_surf_riding_threshold(const ship::Ship& ship,
   double lo = fn_start + 1e-3 * width, hi = out.fn_celerity - 1e-3 * width;
   cont::GapSample at_lo = run(lo), at_hi = run(hi);
   if (at_lo.side == at_hi.side)
-    throw cont::NumericalError(kAlgorithm, "both ends of the search give the same outcome (" +
-                                               at_lo.outcome +
-                                               "): the threshold is not between "
-                                               "the existence fold and the celerity");
+    throw cont::NumericalError(kSimulatedThreshold,
+                               "both ends of the search give the same outcome (" + at_lo.outcome +
+                                   "): the threshold is not between "
+                                   "the existence fold and the celerity");
   while (hi - lo > settings.tolerance) {
     const double mid = 0.5 * (lo + hi);
     const cont::GapSample s = run(mid);

@@ -1,6 +1,7 @@
 // Fold and Hopf curves: pseudo-arclength on the minimally augmented systems with codim-2 test
 // functions located by the Illinois method along the curve.
 #include "cont/codim1/codim1_continuation.hpp"
+#include "cont/linalg/eigenvalues.hpp"
 
 #include <cmath>
 #include <functional>
@@ -21,22 +22,6 @@ struct TestFunction {
   PointType type;
   std::function<double(const ArcPoint&)> value;
 };
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
-CVec sorted_eigenvalues(const Mat& fx) {
-  Eigen::EigenSolver<Mat> solver(fx, false);
-  CVec l = solver.eigenvalues();
-  std::sort(l.data(), l.data() + l.size(), [](const Complex& a, const Complex& b) {
-    return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
-  });
-  return l;
-}
 
 // Traces the curve of `problem` (unknowns (x, p1, p2, extra...)) and reports codim-2 points.
 class CurveTracer {
@@ -76,8 +61,8 @@ class CurveTracer {
       std::string why;
       auto next = stepper_.step(a, ds, &why);
       if (!next) {
-        branch.stop_reason =
-            "step size fell below min_step " + num(arc.min_step) + "; last failure: " + why;
+        branch.stop_reason = "step size fell below min_step " + format_number(arc.min_step) +
+                             "; last failure: " + why;
         branch.failed = true;
         break;
       }
@@ -97,7 +82,7 @@ class CurveTracer {
         end->u[i] = bound;
         const int param = equilibria_.free_parameters()[static_cast<std::size_t>(k)];
         branch.stop_reason =
-            "parameter bound " + field_.parameters()[param].name + " = " + num(bound);
+            "parameter bound " + field_.parameters()[param].name + " = " + format_number(bound);
       }
       const ArcPoint& b = end ? *end : *next;
       std::vector<double> tb = evaluate(b);
@@ -140,7 +125,7 @@ class CurveTracer {
     if (settings_.compute_stability) {
       Mat fx;
       field_.jacobian(0.0, p.x, p.p, fx, nullptr);
-      p.eigenvalues = sorted_eigenvalues(fx);
+      p.eigenvalues = eigenvalues_by_real_part(fx);
       p.unstable = 0;
       for (const Complex& l : p.eigenvalues) p.unstable += l.real() > 0;
     }
@@ -221,7 +206,7 @@ Branch continue_fold_curve(const VectorField& field, const Vec& x, const Vec& p,
                             field.jacobian(0.0, q.u.head(n), fold.equilibria().parameters(q.u), fx,
                                            nullptr);
                             double product = 1.0;
-                            for (const Complex& l : sorted_eigenvalues(fx))
+                            for (const Complex& l : eigenvalues_by_real_part(fx))
                               if (l.imag() > 0) product *= l.real();
                             return product;
                           }});

@@ -4,18 +4,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "cont/core/finite_difference.hpp"
 #include "cont/manifold/saddle.hpp"
 #include "cont/periodic/collocation_segment.hpp"
 
 namespace cont {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double difference_step(double value) {
-  return std::cbrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(value));
-}
 
 // An orthonormal basis of v^perp: the last n - 1 columns of the Householder Q of v.
 Mat complement_basis(const Vec& v) {
@@ -274,7 +269,7 @@ void ConnectionProblem::sparse_jacobian(const Vec& u, SpMat& J) const {
     for (int c = 0; c < n_; ++c) entries.emplace_back(end_row, (P - 1) * n_ + c, left[c]);
   }
   auto difference_column = [&](auto perturb, int col, double value) {
-    const double h = difference_step(value);
+    const double h = central_difference_step(value);
     const Ends plus = perturb(+h), minus = perturb(-h);
     for (int r = 0; r < n_ - 1; ++r)
       entries.emplace_back(start_row + r, col, (plus.start[r] - minus.start[r]) / (2 * h));

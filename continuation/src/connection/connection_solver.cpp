@@ -18,13 +18,6 @@ namespace cont {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 Vec scale_or_ones(const Vec& scale, int n) {
   return scale.size() == n ? scale : Vec::Ones(n);
 }
@@ -105,7 +98,8 @@ ConnectingOrbit newton_on(const VectorField& field, const ConnectingOrbit& guess
   if (!r.converged)
     throw NumericalError(
         "connecting orbit Newton (collocation, NTST = " + std::to_string(guess.mesh.intervals()) +
-            ", NCOL = " + std::to_string(guess.mesh.degree()) + ", T = " + num(guess.T) + ")",
+            ", NCOL = " + std::to_string(guess.mesh.degree()) + ", T = " + format_number(guess.T) +
+            ")",
         r.diagnostics());
   return problem.unpack(r.u);
 }
@@ -195,7 +189,8 @@ ConnectingOrbit connection_guess(const VectorField& field, const ManifoldGap& ga
     const double t_b = t_c + flow1.time_to(d_s, scale, delta);
     T = t_b - t_a;
   }
-  if (!(T > 0)) throw NumericalError(algorithm, "no positive truncation interval: T = " + num(T));
+  if (!(T > 0))
+    throw NumericalError(algorithm, "no positive truncation interval: T = " + format_number(T));
 
   const Integrator integrator(field, p, ManifoldSettings::default_integrator());
   const Vec seed = x0 + e * v;
@@ -243,7 +238,8 @@ ConnectingOrbit lengthen_connection(const VectorField& field, const ConnectingOr
                                     double T_new, int free_parameter,
                                     const ConnectionSettings& settings) {
   if (!(T_new >= orbit.T))
-    throw InputError("lengthen connection", "T_new", "must be >= the current T = " + num(orbit.T));
+    throw InputError("lengthen connection", "T_new",
+                     "must be >= the current T = " + format_number(orbit.T));
   const int n = orbit.dim();
   const Vec scale = scale_or_ones(settings.scale, n);
   const Vec& p = orbit.parameters;
@@ -323,8 +319,9 @@ ConnectionCurve continue_connection(const VectorField& field, const ConnectingOr
     const double rate = std::min(s0.leading_unstable_rate, -s1.leading_stable_rate);
     if (rate * o.T >= settings.min_rate_times_T) return true;
     if (why)
-      *why = "the saddles' rate " + num(rate) + " times T = " + num(o.T) + " fell below " +
-             num(settings.min_rate_times_T) + ": the truncation no longer suffices";
+      *why = "the saddles' rate " + format_number(rate) + " times T = " + format_number(o.T) +
+             " fell below " + format_number(settings.min_rate_times_T) +
+             ": the truncation no longer suffices";
     return false;
   };
   ConnectingOrbit current = start;
@@ -351,8 +348,8 @@ ConnectionCurve continue_connection(const VectorField& field, const ConnectingOr
       std::string why;
       auto next = tracer.step(a, ds, &why);
       if (!next) {
-        curve.stop_reason =
-            "step size fell below min_step " + num(arc.min_step) + "; last failure: " + why;
+        curve.stop_reason = "step size fell below min_step " + format_number(arc.min_step) +
+                            "; last failure: " + why;
         curve.failed = true;
         return curve;
       }
@@ -389,8 +386,8 @@ ConnectionCurve continue_connection(const VectorField& field, const ConnectingOr
             [&](const ArcPoint& pt) { return pt.u[i] - bound; },
             1e-13 * (1 + std::abs(next->step)));
         if (at) curve.orbits.push_back(problem.unpack(at->u));
-        curve.stop_reason =
-            "parameter bound " + field.parameters()[continued_parameter].name + " = " + num(bound);
+        curve.stop_reason = "parameter bound " + field.parameters()[continued_parameter].name +
+                            " = " + format_number(bound);
         return curve;
       }
       std::string why_rate;

@@ -10,7 +10,7 @@ namespace cont {
 
 namespace {
 
-constexpr const char* kAlgorithm = "threshold bracket";
+constexpr const char* kThresholdBracket = "threshold bracket";
 
 std::string describe(const GapSample& s) {
   std::ostringstream os;
@@ -31,8 +31,8 @@ double ThresholdBracket::estimate() const {
 
 ThresholdBracket bracket_threshold(const std::function<GapSample(double)>& gap, double lo,
                                    double hi, const BracketSettings& settings) {
-  if (!(lo < hi)) throw InputError(kAlgorithm, "interval", "needs lo < hi");
-  if (!(settings.tolerance > 0)) throw InputError(kAlgorithm, "tolerance", "must be > 0");
+  if (!(lo < hi)) throw InputError(kThresholdBracket, "interval", "needs lo < hi");
+  if (!(settings.tolerance > 0)) throw InputError(kThresholdBracket, "tolerance", "must be > 0");
   ThresholdBracket b;
   auto sample = [&](double q) {
     GapSample s = gap(q);
@@ -40,8 +40,9 @@ ThresholdBracket bracket_threshold(const std::function<GapSample(double)>& gap, 
     ++b.evaluations;
     b.history.push_back(s);
     if (s.side == 0)
-      throw NumericalError(kAlgorithm, "the outcome at " + describe(s) +
-                                           " is undecided; grow the manifold longer or add a fate");
+      throw NumericalError(kThresholdBracket,
+                           "the outcome at " + describe(s) +
+                               " is undecided; grow the manifold longer or add a fate");
     if (s.gap != 0.0 && std::signbit(s.gap) != (s.side < 0)) s.gap = -s.gap;  // sign = side
     return s;
   };
@@ -50,7 +51,7 @@ ThresholdBracket bracket_threshold(const std::function<GapSample(double)>& gap, 
   b.at_lo = sample(lo);
   b.at_hi = sample(hi);
   if (b.at_lo.side == b.at_hi.side)
-    throw InputError(kAlgorithm, "interval",
+    throw InputError(kThresholdBracket, "interval",
                      "both ends give the same outcome: " + describe(b.at_lo) + " and " +
                          describe(b.at_hi) + "; the threshold is not bracketed");
   if (b.at_lo.gap == 0.0) {
@@ -73,7 +74,7 @@ ThresholdBracket bracket_threshold(const std::function<GapSample(double)>& gap, 
       os << "evaluation budget of " << settings.max_evaluations << " exhausted with the bracket ["
          << b.lo << ", " << b.hi << "] (width " << b.width() << ", tolerance " << settings.tolerance
          << ")";
-      throw NumericalError(kAlgorithm, os.str());
+      throw NumericalError(kThresholdBracket, os.str());
     }
     const double w = b.width();
     double q = (fb * b.lo - fa * b.hi) / (fb - fa);

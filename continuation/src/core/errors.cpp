@@ -1,5 +1,7 @@
 #include "cont/core/errors.hpp"
 
+#include <sstream>
+
 namespace cont {
 
 InputError::InputError(std::string source, std::string key, std::string reason)
@@ -12,5 +14,12 @@ NumericalError::NumericalError(std::string algorithm, std::string tried)
     : std::runtime_error(algorithm + " failed: " + tried),
       algorithm_(std::move(algorithm)),
       tried_(std::move(tried)) {}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
 
 }  // namespace cont

@@ -7,13 +7,6 @@
 
 namespace cont {
 
-namespace {
-double step_for(double value) {
-  static const double h = std::cbrt(std::numeric_limits<double>::epsilon());
-  return h * std::max(1.0, std::abs(value));
-}
-}  // namespace
-
 void finite_difference_jacobian(const VectorField& field, double t, const Vec& x, const Vec& p,
                                 Mat& fx, Mat* fp) {
   const int n = field.dim();
@@ -21,7 +14,7 @@ void finite_difference_jacobian(const VectorField& field, double t, const Vec& x
   fx.resize(n, x.size());
   Vec xs = x;
   for (int j = 0; j < x.size(); ++j) {
-    const double h = step_for(x[j]);
+    const double h = central_difference_step(x[j]);
     xs[j] = x[j] + h;
     field.rhs(t, xs, p, fplus);
     xs[j] = x[j] - h;
@@ -33,7 +26,7 @@ void finite_difference_jacobian(const VectorField& field, double t, const Vec& x
   fp->resize(n, p.size());
   Vec ps = p;
   for (int j = 0; j < p.size(); ++j) {
-    const double h = step_for(p[j]);
+    const double h = central_difference_step(p[j]);
     ps[j] = p[j] + h;
     field.rhs(t, x, ps, fplus);
     ps[j] = p[j] - h;

@@ -6,6 +6,7 @@
 // Illinois method with every trial point corrected onto the branch; folds and Hopf points are
 // then refined by Newton on their minimally augmented systems.
 #include "cont/equilibrium/equilibrium_continuation.hpp"
+#include "cont/linalg/eigenvalues.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,8 +25,6 @@ namespace cont {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct Stability {
   CVec eigenvalues;
   int unstable = -1;
@@ -34,13 +33,8 @@ struct Stability {
 
 Stability stability_of(const Mat& fx) {
   Stability s;
-  Eigen::EigenSolver<Mat> solver(fx, false);
-  if (solver.info() != Eigen::Success) return s;
-  s.eigenvalues = solver.eigenvalues();
-  std::sort(s.eigenvalues.data(), s.eigenvalues.data() + s.eigenvalues.size(),
-            [](const Complex& a, const Complex& b) {
-              return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
-            });
+  s.eigenvalues = eigenvalues_by_real_part(fx);
+  if (s.eigenvalues.size() == 0) return s;
   s.unstable = 0;
   s.unstable_complex = 0;
   for (const Complex& l : s.eigenvalues)

@@ -11,7 +11,7 @@
 namespace cont {
 namespace {
 
-constexpr const char* kSource = "integrate";
+constexpr const char* kIntegratorSource = "integrate";
 
 std::string str(double v) {
   std::ostringstream os;
@@ -24,30 +24,32 @@ void validate_run(const VectorField& field, double t0, const Vec& x0, double t_e
                   const IntegrationRequest& request, int num_parameters) {
   const int n = field.dim();
   if (x0.size() != n)
-    throw InputError(kSource, "x0",
+    throw InputError(kIntegratorSource, "x0",
                      "has " + std::to_string(x0.size()) + " components, the model '" +
                          field.name() + "' has " + std::to_string(n) + " states");
-  if (!x0.allFinite()) throw InputError(kSource, "x0", "is not finite");
-  if (!std::isfinite(t0)) throw InputError(kSource, "t0", "is not finite");
-  if (!std::isfinite(t_end)) throw InputError(kSource, "t_end", "is not finite");
+  if (!x0.allFinite()) throw InputError(kIntegratorSource, "x0", "is not finite");
+  if (!std::isfinite(t0)) throw InputError(kIntegratorSource, "t0", "is not finite");
+  if (!std::isfinite(t_end)) throw InputError(kIntegratorSource, "t_end", "is not finite");
   const double dir = t_end >= t0 ? 1.0 : -1.0;
   double previous = t0;
   for (double t : request.output_times) {
-    if (!std::isfinite(t)) throw InputError(kSource, "output_times", "contains a non-finite time");
+    if (!std::isfinite(t))
+      throw InputError(kIntegratorSource, "output_times", "contains a non-finite time");
     if (dir * (t - t0) < 0.0 || dir * (t - t_end) > 0.0)
-      throw InputError(kSource, "output_times",
+      throw InputError(kIntegratorSource, "output_times",
                        "time " + str(t) + " is outside [" + str(t0) + ", " + str(t_end) + "]");
     if (dir * (t - previous) < 0.0)
-      throw InputError(kSource, "output_times",
+      throw InputError(kIntegratorSource, "output_times",
                        "times must follow the direction of integration (" + str(t) + " after " +
                            str(previous) + ")");
     previous = t;
   }
   for (const EventSpec& e : request.events)
-    if (!e.g) throw InputError(kSource, "events", "event '" + e.name + "' has no function");
+    if (!e.g)
+      throw InputError(kIntegratorSource, "events", "event '" + e.name + "' has no function");
   for (int j : request.sensitivities.parameters)
     if (j < 0 || j >= num_parameters)
-      throw InputError(kSource, "sensitivities.parameters",
+      throw InputError(kIntegratorSource, "sensitivities.parameters",
                        "index " + std::to_string(j) + " is not a parameter of '" + field.name() +
                            "' (it has " + std::to_string(num_parameters) + ")");
 }
@@ -57,10 +59,10 @@ void validate_run(const VectorField& field, double t0, const Vec& x0, double t_e
 Integrator::Integrator(const VectorField& field, Vec p, IntegratorSettings settings)
     : field_(field), p_(std::move(p)), settings_(std::move(settings)) {
   if (p_.size() != field_.parameters().size())
-    throw InputError(kSource, "p",
+    throw InputError(kIntegratorSource, "p",
                      "has " + std::to_string(p_.size()) + " entries, the model '" + field_.name() +
                          "' has " + std::to_string(field_.parameters().size()) + " parameters");
-  if (!p_.allFinite()) throw InputError(kSource, "p", "is not finite");
+  if (!p_.allFinite()) throw InputError(kIntegratorSource, "p", "is not finite");
   settings_.validate(field_.dim());
 }
 
@@ -214,7 +216,7 @@ Trajectory Integrator::run(double t0, const Vec& x0, double t_end,
 
 FlowDerivatives Integrator::flow(double t0, const Vec& x0, double T,
                                  const std::vector<int>& parameters) const {
-  if (!std::isfinite(T)) throw InputError(kSource, "T", "is not finite");
+  if (!std::isfinite(T)) throw InputError(kIntegratorSource, "T", "is not finite");
   IntegrationRequest request;
   request.sensitivities.initial_state = true;
   request.sensitivities.parameters = parameters;

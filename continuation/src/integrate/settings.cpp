@@ -7,10 +7,10 @@
 namespace cont {
 namespace {
 
-constexpr const char* kSource = "integrator settings";
+constexpr const char* kSettingsSource = "integrator settings";
 
 void require(bool ok, const char* key, const std::string& reason) {
-  if (!ok) throw InputError(kSource, key, reason);
+  if (!ok) throw InputError(kSettingsSource, key, reason);
 }
 
 }  // namespace

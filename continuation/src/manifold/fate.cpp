@@ -4,9 +4,7 @@
 
 namespace cont {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 std::string to_string(ManifoldFate fate) {
   switch (fate) {

@@ -10,8 +10,6 @@ namespace cont {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // The growth system in the time tau = sigma t (sigma = -1 for stable manifolds):
 //   x' = sigma f(x),   s' = |f(x)|_s,
 // so s is the scaled arclength from the seed. Its Jacobian row ds'/dx = f^T D f_x / |f|_s,

@@ -8,18 +8,11 @@
 #include "cont/bifurcation/second_derivatives.hpp"
 #include "cont/core/errors.hpp"
 #include "cont/equilibrium/equilibrium_continuation.hpp"
+#include "cont/linalg/eigenvalues.hpp"
 
 namespace cont {
 
 namespace {
-
-CVec sorted_eigenvalues(const Mat& A) {
-  Eigen::EigenSolver<Mat> es(A, false);
-  CVec ev = es.eigenvalues();
-  std::sort(ev.data(), ev.data() + ev.size(),
-            [](const Complex& a, const Complex& b) { return a.real() > b.real(); });
-  return ev;
-}
 
 // The unit null vector of the (numerically) singular matrix M: the right singular vector of
 // its smallest singular value.
@@ -32,7 +25,7 @@ Vec null_vector(const Mat& M) {
 
 std::optional<EigenDirection> eigen_direction(const Mat& A, double target, const Vec* orientation) {
   const int n = static_cast<int>(A.rows());
-  const CVec ev = sorted_eigenvalues(A);
+  const CVec ev = eigenvalues_by_real_part(A);
   int best = 0;
   for (int i = 1; i < n; ++i)
     if (std::abs(ev[i] - target) < std::abs(ev[best] - target)) best = i;
@@ -63,7 +56,7 @@ Saddle analyse_saddle(const VectorField& field, const Vec& x, const Vec& p) {
   Saddle s;
   s.x = x;
   s.p = p;
-  s.eigenvalues = sorted_eigenvalues(A);
+  s.eigenvalues = eigenvalues_by_real_part(A);
   const double size = 1.0 + A.lpNorm<Eigen::Infinity>();
   s.leading_stable_rate = 0.0;
   s.leading_unstable_rate = 0.0;

@@ -5,9 +5,7 @@
 
 namespace cont {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 GaussLegendre::GaussLegendre(int m) : nodes(m), weights(m) {
   // Roots of the Legendre polynomial P_m on [-1, 1] by Newton from x_k = cos(pi (k - 1/4)/(m +

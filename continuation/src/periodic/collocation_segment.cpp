@@ -3,13 +3,9 @@
 #include <cmath>
 #include <limits>
 
-namespace cont {
+#include "cont/core/finite_difference.hpp"
 
-namespace {
-double time_derivative_step(double t) {
-  return std::cbrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(t));
-}
-}  // namespace
+namespace cont {
 
 CollocationIntervalTerms collocation_interval(const VectorField& field, const CollocationMesh& mesh,
                                               const Mat& U, double T, const Vec& p,
@@ -45,7 +41,7 @@ CollocationIntervalTerms collocation_interval(const VectorField& field, const Co
     if (period_column && !forced) terms.dT.block(k * n, 0, n, 1) = -f;
     if (period_column && forced) {
       // t = T tau moves with T: d/dT [T f(T tau, u)] = f + T tau f_t.
-      const double ht = time_derivative_step(t);
+      const double ht = central_difference_step(t);
       field.rhs(t + ht, x, p, fplus);
       field.rhs(t - ht, x, p, fminus);
       const Vec ft = (fplus - fminus) / (2 * ht);

@@ -14,15 +14,7 @@ namespace cont {
 
 namespace {
 
-constexpr const char* kAlgorithm = "periodic orbit from simulation";
-constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+constexpr const char* kFromTimeSeries = "periodic orbit from simulation";
 
 // The time series seen on the section: crossing points and times.
 struct Crossings {
@@ -120,7 +112,7 @@ PeriodicOrbit periodic_orbit_from_simulation(const VectorField& field, const Vec
       x_s = tr.final_point.x;
     }
   } catch (const NumericalError& e) {
-    throw NumericalError(kAlgorithm, "the transient from x0 failed: " + std::string(e.what()));
+    throw NumericalError(kFromTimeSeries, "the transient from x0 failed: " + std::string(e.what()));
   }
 
   // 2. The section.
@@ -148,9 +140,10 @@ PeriodicOrbit periodic_orbit_from_simulation(const VectorField& field, const Vec
     seen.section = "hyperplane";
     const double speed = f_s.norm();
     if (!(speed > 1e-10 * (1.0 + x_s.norm())))
-      throw NumericalError(kAlgorithm, "after the transient of " + num(t_s) +
-                                           " the trajectory rests on an equilibrium (|f| = " +
-                                           num(speed) + "): no periodic attractor from this x0");
+      throw NumericalError(kFromTimeSeries, "after the transient of " + format_number(t_s) +
+                                                " the trajectory rests on an equilibrium (|f| = " +
+                                                format_number(speed) +
+                                                "): no periodic attractor from this x0");
     const Vec normal = f_s / speed;
     section = {"section", [x_s, normal](double, const Vec& x) { return (x - x_s).dot(normal); },
                EventDirection::Rising, false};
@@ -197,22 +190,22 @@ PeriodicOrbit periodic_orbit_from_simulation(const VectorField& field, const Vec
       x = run.final_point.x;
     }
   } catch (const NumericalError& e) {
-    throw NumericalError(kAlgorithm, "after the transient of " + num(t_s) + ", " +
-                                         std::to_string(crossings.points.size() - 1) +
-                                         " crossings of the " + seen.section +
-                                         " section, the integration failed: " + e.what());
+    throw NumericalError(kFromTimeSeries, "after the transient of " + format_number(t_s) + ", " +
+                                              std::to_string(crossings.points.size() - 1) +
+                                              " crossings of the " + seen.section +
+                                              " section, the integration failed: " + e.what());
   }
   seen.crossings = static_cast<int>(crossings.points.size()) - 1;
   seen.return_residuals = crossings.residuals;
   if (!multiplicity) {
     throw NumericalError(
-        kAlgorithm,
-        "no periodic attractor found: transient " + num(t_s) + ", then " +
+        kFromTimeSeries,
+        "no periodic attractor found: transient " + format_number(t_s) + ", then " +
             std::to_string(seen.crossings) + " crossings of the " + seen.section +
-            " section over t = " + num(t_s) + " .. " + num(t) + "; last return-map residuals (" +
-            "smallest over up to " + std::to_string(settings.max_multiplicity) +
-            " crossings per period) " + history(crossings) + " > return_tolerance " +
-            num(settings.return_tolerance) +
+            " section over t = " + format_number(t_s) + " .. " + format_number(t) +
+            "; last return-map residuals (" + "smallest over up to " +
+            std::to_string(settings.max_multiplicity) + " crossings per period) " +
+            history(crossings) + " > return_tolerance " + format_number(settings.return_tolerance) +
             " (raise transient, observation_time or return_tolerance, or start elsewhere)");
   }
   const int j = *multiplicity;
@@ -236,7 +229,7 @@ PeriodicOrbit periodic_orbit_from_simulation(const VectorField& field, const Vec
   try {
     period_run = integrator.run(0.0, crossings.points[k], T, request);
   } catch (const NumericalError& e) {
-    throw NumericalError(kAlgorithm, std::string("sampling one period failed: ") + e.what());
+    throw NumericalError(kFromTimeSeries, std::string("sampling one period failed: ") + e.what());
   }
   guess.values.resize(n, points);
   for (int i = 0; i < points; ++i)
@@ -248,10 +241,10 @@ PeriodicOrbit periodic_orbit_from_simulation(const VectorField& field, const Vec
   guess.values.col(points - 1) = guess.values.col(0) + guess.shift;
   const double spread = guess.amplitude().maxCoeff();
   if (guess.shift.isZero() && spread <= 100.0 * settings.return_tolerance * detector.scale(x))
-    throw NumericalError(kAlgorithm,
+    throw NumericalError(kFromTimeSeries,
                          "the trajectory settled on an equilibrium (the orbit found "
                          "after the transient of " +
-                             num(t_s) + " has amplitude " + num(spread) + ")");
+                             format_number(t_s) + " has amplitude " + format_number(spread) + ")");
 
   const int subharmonic = forcing ? j : 1;
   try {
@@ -260,10 +253,10 @@ PeriodicOrbit periodic_orbit_from_simulation(const VectorField& field, const Vec
       orbit = correct_periodic_orbit(field, adapt_mesh(orbit), settings.newton, subharmonic);
     return orbit;
   } catch (const NumericalError& e) {
-    throw NumericalError(kAlgorithm, "a return was found (" + seen.section + " section, " +
-                                         std::to_string(j) +
-                                         " crossings per period, T = " + num(T) +
-                                         ") but collocation did not converge: " + e.what());
+    throw NumericalError(kFromTimeSeries, "a return was found (" + seen.section + " section, " +
+                                              std::to_string(j) +
+                                              " crossings per period, T = " + format_number(T) +
+                                              ") but collocation did not converge: " + e.what());
   }
 }
 

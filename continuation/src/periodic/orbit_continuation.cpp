@@ -13,15 +13,6 @@ namespace cont {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 const FloquetSolver& solver_or_default(const FloquetSolver* solver) {
   static const PeriodicSchurFloquet schur;  // stateless, immutable
   return solver ? *solver : schur;
@@ -120,8 +111,8 @@ class OrbitTracer {
       std::string why;
       auto next = stage_.stepper->step(a, ds, &why);
       if (!next) {
-        branch.stop_reason = "step size fell below min_step " + num(arc.min_step) + " at " +
-                             parameter_name() + " = " + num(parameter(a)) +
+        branch.stop_reason = "step size fell below min_step " + format_number(arc.min_step) +
+                             " at " + parameter_name() + " = " + format_number(parameter(a)) +
                              "; last failure: " + why;
         branch.failed = true;
         break;
@@ -136,7 +127,7 @@ class OrbitTracer {
             [&](const ArcPoint& q) { return parameter(q) - bound; },
             1e-12 * (1 + std::abs(next->step)));
         if (!end) end = next;
-        branch.stop_reason = "parameter bound " + parameter_name() + " = " + num(bound);
+        branch.stop_reason = "parameter bound " + parameter_name() + " = " + format_number(bound);
       }
       const ArcPoint& b = end ? *end : *next;
       Monitored mb = monitor(b);
@@ -147,8 +138,8 @@ class OrbitTracer {
       }
       add(branch, mb, PointType::Regular, {});
       if (stage_.problem->period(b.u) > settings_.max_period) {
-        branch.stop_reason = "period " + num(stage_.problem->period(b.u)) + " above max_period " +
-                             num(settings_.max_period);
+        branch.stop_reason = "period " + format_number(stage_.problem->period(b.u)) +
+                             " above max_period " + format_number(settings_.max_period);
         mark_end(branch);
         return branch;
       }
@@ -292,12 +283,13 @@ class OrbitTracer {
       return true;
     if (!warned_inaccurate_) {
       warned_inaccurate_ = true;
-      branch.warnings.push_back("Floquet multipliers inaccurate from " + parameter_name() + " = " +
-                                num(parameter(m.point)) + ", period " +
-                                num(stage_.problem->period(m.point.u)) +
-                                " on (|mu_trivial - 1| = " + num(m.floquet.trivial_error) +
-                                " > floquet_tolerance " + num(settings_.floquet_tolerance) +
-                                "): period doublings and Neimark-Sacker points not detected there");
+      branch.warnings.push_back(
+          "Floquet multipliers inaccurate from " + parameter_name() + " = " +
+          format_number(parameter(m.point)) + ", period " +
+          format_number(stage_.problem->period(m.point.u)) +
+          " on (|mu_trivial - 1| = " + format_number(m.floquet.trivial_error) +
+          " > floquet_tolerance " + format_number(settings_.floquet_tolerance) +
+          "): period doublings and Neimark-Sacker points not detected there");
     }
     return false;
   }

@@ -4,19 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "cont/core/finite_difference.hpp"
+
 namespace cont {
-
-namespace {
-// Weight of the period in the arclength inner product (the state is measured in L2 over
-// tau in [0, 1], the parameters with weight 1). AUTO gives the period weight 0; a small
-// positive weight keeps the metric definite while letting the period grow fast near
-// homoclinic limits.
-constexpr double kPeriodWeight = 0.01;
-
-double time_derivative_step(double t) {
-  return std::cbrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(t));
-}
-}  // namespace
 
 PeriodicOrbitProblem::PeriodicOrbitProblem(const VectorField& field, const PeriodicOrbit& reference,
                                            std::vector<int> free_parameters, int subharmonic)
@@ -40,7 +30,7 @@ PeriodicOrbitProblem::PeriodicOrbitProblem(const VectorField& field, const Perio
       metric_.segment((j * m + i) * n_, n_).array() += w;
     }
   int next = state_unknowns();
-  if (autonomous_) metric_[next++] = kPeriodWeight;
+  if (autonomous_) metric_[next++] = kPeriodArclengthWeight;
   for (std::size_t k = 0; k < free_.size(); ++k) metric_[next++] = 1.0;
 }
 
@@ -113,7 +103,7 @@ PeriodicOrbitProblem::IntervalTerms PeriodicOrbitProblem::interval(const Mat& U,
   if (!autonomous_) {
     for (int q = 0; q < nfree; ++q) {
       Vec pp = p, pm = p;
-      const double hp = time_derivative_step(p[free_[static_cast<std::size_t>(q)]]);
+      const double hp = central_difference_step(p[free_[static_cast<std::size_t>(q)]]);
       pp[free_[static_cast<std::size_t>(q)]] += hp;
       pm[free_[static_cast<std::size_t>(q)]] -= hp;
       const double dT_dp = (forcing_period(pp) - forcing_period(pm)) / (2 * hp);

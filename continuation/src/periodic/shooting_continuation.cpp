@@ -12,13 +12,6 @@ namespace cont {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 // Test functions of the multipliers (Kuznetsov 2004, sec. 10.3), normalised to [-1, 1] so that
 // huge multipliers do not overflow them:
 //   PD: prod_i (1 + mu_i) / (1 + |mu_i|)   (det(M + I) up to a positive factor): its sign
@@ -117,8 +110,8 @@ class ShootingTracer {
       std::string why;
       auto next = stepper_.step(a, ds, &why);
       if (!next) {
-        branch.stop_reason = "step size fell below min_step " + num(arc.min_step) + " at " +
-                             parameter_name() + " = " + num(parameter(a)) +
+        branch.stop_reason = "step size fell below min_step " + format_number(arc.min_step) +
+                             " at " + parameter_name() + " = " + format_number(parameter(a)) +
                              "; last failure: " + why;
         branch.failed = true;
         break;
@@ -133,7 +126,7 @@ class ShootingTracer {
             [&](const ArcPoint& q) { return parameter(q) - bound; },
             1e-12 * (1 + std::abs(next->step)));
         if (!end) end = next;
-        branch.stop_reason = "parameter bound " + parameter_name() + " = " + num(bound);
+        branch.stop_reason = "parameter bound " + parameter_name() + " = " + format_number(bound);
       }
       const ArcPoint& b = end ? *end : *next;
       Monitored mb = monitor(b);
@@ -144,8 +137,8 @@ class ShootingTracer {
       }
       add(branch, mb, PointType::Regular, {});
       if (problem_.period(b.u) > settings_.max_period) {
-        branch.stop_reason = "period " + num(problem_.period(b.u)) + " above max_period " +
-                             num(settings_.max_period);
+        branch.stop_reason = "period " + format_number(problem_.period(b.u)) +
+                             " above max_period " + format_number(settings_.max_period);
         mark_end(branch);
         return branch;
       }
@@ -215,12 +208,13 @@ class ShootingTracer {
       return true;
     if (!warned_inaccurate_) {
       warned_inaccurate_ = true;
-      branch.warnings.push_back("Floquet multipliers inaccurate from " + parameter_name() + " = " +
-                                num(parameter(m.point)) + ", period " +
-                                num(problem_.period(m.point.u)) +
-                                " on (|mu_trivial - 1| = " + num(m.floquet.trivial_error) +
-                                " > floquet_tolerance " + num(settings_.floquet_tolerance) +
-                                "): period doublings and Neimark-Sacker points not detected there");
+      branch.warnings.push_back(
+          "Floquet multipliers inaccurate from " + parameter_name() + " = " +
+          format_number(parameter(m.point)) + ", period " +
+          format_number(problem_.period(m.point.u)) +
+          " on (|mu_trivial - 1| = " + format_number(m.floquet.trivial_error) +
+          " > floquet_tolerance " + format_number(settings_.floquet_tolerance) +
+          "): period doublings and Neimark-Sacker points not detected there");
     }
     return false;
   }
@@ -296,7 +290,7 @@ PeriodicOrbit correct_shooting_orbit(const VectorField& field, const PeriodicOrb
   if (!r.converged)
     throw NumericalError(
         "periodic orbit Newton (multiple shooting, K = " + std::to_string(problem.segments()) +
-            " segments, rtol = " + num(shooting.integrator.rtol) + ")",
+            " segments, rtol = " + format_number(shooting.integrator.rtol) + ")",
         r.diagnostics());
   PeriodicOrbit orbit = problem.unpack(r.u);
   orbit.floquet = shooting_multipliers(problem, r.u);

@@ -5,20 +5,14 @@
 #include <string>
 
 #include "cont/core/errors.hpp"
+#include "cont/core/finite_difference.hpp"
 #include "cont/integrate/integrator.hpp"
 
 namespace cont {
 
 namespace {
 
-constexpr const char* kSource = "multiple shooting";
-// Weight of the period in the arclength inner product: as PeriodicOrbitProblem, so that the same
-// ArclengthSettings trace a family alike with both methods.
-constexpr double kPeriodWeight = 0.01;
-
-double central_step(double v) {
-  return std::cbrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(v));
-}
+constexpr const char* kShootingSource = "multiple shooting";
 
 }  // namespace
 
@@ -40,31 +34,33 @@ MultipleShootingProblem::MultipleShootingProblem(const VectorField& field,
       settings_(std::move(settings)),
       n_(field.dim()) {
   if (reference_.dim() != n_)
-    throw InputError(kSource, "reference",
+    throw InputError(kShootingSource, "reference",
                      "orbit has " + std::to_string(reference_.dim()) + " components, the model '" +
                          field.name() + "' has " + std::to_string(n_));
   if (reference_.parameters.size() != field.parameters().size())
-    throw InputError(kSource, "reference.parameters",
+    throw InputError(kShootingSource, "reference.parameters",
                      "has " + std::to_string(reference_.parameters.size()) + " entries, expected " +
                          std::to_string(field.parameters().size()));
   if (reference_.shift.size() == 0) reference_.shift = Vec::Zero(n_);
-  if (reference_.shift.size() != n_) throw InputError(kSource, "reference.shift", "wrong size");
+  if (reference_.shift.size() != n_)
+    throw InputError(kShootingSource, "reference.shift", "wrong size");
   for (int q : free_)
     if (q < 0 || q >= field.parameters().size())
       throw InputError(
-          kSource, "free_parameters",
+          kShootingSource, "free_parameters",
           "index " + std::to_string(q) + " is not a parameter of '" + field.name() + "'");
-  if (subharmonic_ < 1) throw InputError(kSource, "subharmonic", "must be >= 1");
+  if (subharmonic_ < 1) throw InputError(kShootingSource, "subharmonic", "must be >= 1");
   autonomous_ = !field.forcing_period(reference_.parameters).has_value();
   if (settings_.nodes.size() == 0) {
-    if (settings_.segments < 1) throw InputError(kSource, "segments", "must be >= 1");
+    if (settings_.segments < 1) throw InputError(kShootingSource, "segments", "must be >= 1");
     nodes_ = Vec::LinSpaced(settings_.segments + 1, 0.0, 1.0);
   } else {
     nodes_ = settings_.nodes;
     bool ok = nodes_.size() >= 2 && nodes_[0] == 0.0 && nodes_[nodes_.size() - 1] == 1.0;
     for (Eigen::Index k = 1; ok && k < nodes_.size(); ++k) ok = nodes_[k] > nodes_[k - 1];
     if (!ok)
-      throw InputError(kSource, "nodes", "must increase strictly from 0 to 1 (K + 1 entries)");
+      throw InputError(kShootingSource, "nodes",
+                       "must increase strictly from 0 to 1 (K + 1 entries)");
   }
   settings_.integrator.validate(n_);
 
@@ -72,7 +68,7 @@ MultipleShootingProblem::MultipleShootingProblem(const VectorField& field,
   metric_ = Vec::Zero(num_unknowns());
   for (int k = 0; k < K; ++k) metric_.segment(k * n_, n_).array() = nodes_[k + 1] - nodes_[k];
   int next = state_unknowns();
-  if (autonomous_) metric_[next++] = kPeriodWeight;
+  if (autonomous_) metric_[next++] = kPeriodArclengthWeight;
   for (std::size_t q = 0; q < free_.size(); ++q) metric_[next++] = 1.0;
   accept(pack(reference_));
 }
@@ -129,7 +125,7 @@ Vec MultipleShootingProblem::dT_dp(const Vec& p) const {
   if (autonomous_) return d;
   for (std::size_t q = 0; q < free_.size(); ++q) {
     Vec pp = p, pm = p;
-    const double h = central_step(p[free_[q]]);
+    const double h = central_difference_step(p[free_[q]]);
     pp[free_[q]] += h;
     pm[free_[q]] -= h;
     d[static_cast<Eigen::Index>(q)] = (forcing_period(pp) - forcing_period(pm)) / (2 * h);
@@ -159,7 +155,7 @@ std::vector<SegmentFlow> MultipleShootingProblem::compute_flows(const Vec& u) co
   const double T = period(u);
   const Vec p = parameters(u);
   if (!u.allFinite() || !(T > 0.0))
-    throw NumericalError(kSource,
+    throw NumericalError(kShootingSource,
                          "sensitivities requested at a point with non-finite unknowns "
                          "or a non-positive period T = " +
                              std::to_string(T));

@@ -10,14 +10,13 @@
 #include "ship/forces/surge_added_mass.hpp"
 #include "ship/manoeuvring/clarke_derivatives.hpp"
 #include "ship/manoeuvring/rudder_normal_force.hpp"
+#include "ship/math/constants.hpp"
 #include "ship/waves/regular_wave.hpp"
 #include "ship_file_parts.hpp"
 
 namespace ship::detail {
 
 namespace {
-
-constexpr double kDeg = kPi / 180.0;
 
 // Prime-system derivatives a file may give (dynamics.hpp).
 std::vector<std::string> manoeuvring_keys() {

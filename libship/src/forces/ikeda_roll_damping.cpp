@@ -171,7 +171,7 @@ IkedaDamping regressions(const Arguments& a, double amplitude) {
   return r;
 }
 
-std::string text(double v) {
+std::string four_digits(double v) {
   std::ostringstream s;
   s.precision(4);
   s << v;
@@ -196,8 +196,10 @@ std::vector<std::string> simplified_ikeda_range_violations(const IkedaHull& hull
   const Arguments a = arguments(hull, omega, gravity);
   std::vector<std::string> out;
   const auto check = [&](const char* name, double v, Range r) {
-    if (v < r.lo) out.push_back(std::string(name) + " = " + text(v) + " < " + text(r.lo));
-    if (v > r.hi) out.push_back(std::string(name) + " = " + text(v) + " > " + text(r.hi));
+    if (v < r.lo)
+      out.push_back(std::string(name) + " = " + four_digits(v) + " < " + four_digits(r.lo));
+    if (v > r.hi)
+      out.push_back(std::string(name) + " = " + four_digits(v) + " > " + four_digits(r.hi));
   };
   check("C_b", a.cb, kBlock);
   check("B/d", a.bd, kBreadthDraught);
@@ -239,7 +241,7 @@ IkedaRollDampingEstimate estimate_roll_damping_ikeda(const IkedaHull& hull, doub
   IkedaDamping ten = e.at_ten_degrees;
   const auto no_negative = [&](double& v, const char* name) {
     if (v >= 0.0) return;
-    e.warnings.push_back(std::string("the ") + name + " regression is negative (" + text(v) +
+    e.warnings.push_back(std::string("the ") + name + " regression is negative (" + four_digits(v) +
                          " at 10 deg), taken as 0");
     v = 0.0;
   };

@@ -5,36 +5,12 @@
 #include <limits>
 #include <sstream>
 
+#include "../detail/csv_cells.hpp"
 #include "cont/core/errors.hpp"
 
 namespace ship {
 
 namespace {
-
-std::string trim(std::string_view s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
-  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
-  return std::string(s.substr(a, b - a));
-}
-
-std::vector<std::string> split_cells(std::string_view line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i <= line.size(); ++i)
-    if (i == line.size() || line[i] == ',') {
-      cells.push_back(trim(line.substr(start, i - start)));
-      start = i + 1;
-    }
-  return cells;
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 class Reader {
  public:
@@ -75,8 +51,8 @@ OffsetsTable parse_offsets_csv(std::string_view text, std::string_view source_vi
   while (pos <= text.size()) {
     const std::size_t end = std::min(text.find('\n', pos), text.size());
     ++line_no;
-    const std::string line = trim(text.substr(pos, end - pos));
-    if (!line.empty() && line[0] != '#') rows.emplace_back(line_no, split_cells(line));
+    const std::string line = detail::trim(text.substr(pos, end - pos));
+    if (!line.empty() && line[0] != '#') rows.emplace_back(line_no, detail::split_cells(line));
     if (end == text.size()) break;
     pos = end + 1;
   }
@@ -96,11 +72,13 @@ OffsetsTable parse_offsets_csv(std::string_view text, std::string_view source_vi
            "missing deck: expected \"deck\" (deck-at-side height), got \"" + header[1] + "\"");
   for (std::size_t c = 2; c < header.size(); ++c) {
     const double z = r.number(header[c], hrow, c + 1, "waterline height [m above keel]");
-    if (z < 0.0) r.fail(hrow, c + 1, "waterline height " + fmt(z) + " m is below the keel (< 0)");
+    if (z < 0.0)
+      r.fail(hrow, c + 1,
+             "waterline height " + cont::format_number(z) + " m is below the keel (< 0)");
     if (!t.waterlines.empty() && !(z > t.waterlines.back()))
       r.fail(hrow, c + 1,
-             "waterline heights must increase strictly; " + fmt(z) + " m follows " +
-                 fmt(t.waterlines.back()) + " m");
+             "waterline heights must increase strictly; " + cont::format_number(z) + " m follows " +
+                 cont::format_number(t.waterlines.back()) + " m");
     t.waterlines.push_back(z);
   }
   const std::size_t nw = t.waterlines.size(), columns = nw + 2;
@@ -117,16 +95,18 @@ OffsetsTable parse_offsets_csv(std::string_view text, std::string_view source_vi
     const double x = r.number(cells[0], row, 1, "station x [m from midship]");
     if (!t.stations.empty() && !(x > t.stations.back()))
       r.fail(row, 1,
-             "stations must increase strictly from aft to forward; x = " + fmt(x) + " m follows " +
-                 fmt(t.stations.back()) + " m");
+             "stations must increase strictly from aft to forward; x = " + cont::format_number(x) +
+                 " m follows " + cont::format_number(t.stations.back()) + " m");
     t.stations.push_back(x);
-    if (cells[1].empty()) r.fail(row, 2, "missing deck height of station x = " + fmt(x) + " m");
+    if (cells[1].empty())
+      r.fail(row, 2, "missing deck height of station x = " + cont::format_number(x) + " m");
     const double deck = r.number(cells[1], row, 2, "deck height [m above keel]");
     if (!(deck > t.waterlines.front()) || deck > t.waterlines.back())
       r.fail(row, 2,
-             "deck height " + fmt(deck) + " m must lie above the first waterline (" +
-                 fmt(t.waterlines.front()) + " m) and not above the last (" +
-                 fmt(t.waterlines.back()) + " m)");
+             "deck height " + cont::format_number(deck) +
+                 " m must lie above the first waterline (" +
+                 cont::format_number(t.waterlines.front()) + " m) and not above the last (" +
+                 cont::format_number(t.waterlines.back()) + " m)");
     t.deck.push_back(deck);
     const Eigen::Index si = static_cast<Eigen::Index>(i - 1);
     for (std::size_t j = 0; j < nw; ++j) {
@@ -137,14 +117,14 @@ OffsetsTable parse_offsets_csv(std::string_view text, std::string_view source_vi
       if (cell.empty()) {
         if (needed)
           r.fail(row, column,
-                 "missing half-breadth at waterline " + fmt(t.waterlines[j]) +
-                     " m (needed up to the first waterline at or above the deck, " + fmt(deck) +
-                     " m)");
+                 "missing half-breadth at waterline " + cont::format_number(t.waterlines[j]) +
+                     " m (needed up to the first waterline at or above the deck, " +
+                     cont::format_number(deck) + " m)");
         t.half_breadth(si, static_cast<Eigen::Index>(j)) = std::numeric_limits<double>::quiet_NaN();
         continue;
       }
       const double y = r.number(cell, row, column, "half-breadth [m]");
-      if (y < 0.0) r.fail(row, column, "negative half-breadth " + fmt(y) + " m");
+      if (y < 0.0) r.fail(row, column, "negative half-breadth " + cont::format_number(y) + " m");
       t.half_breadth(si, static_cast<Eigen::Index>(j)) = y;
     }
   }

@@ -4,13 +4,14 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ship/math/constants.hpp"
+
 namespace ship {
 
 namespace {
 
 using cd = std::complex<double>;
 constexpr double kEulerGamma = 0.57721566490153286061;
-constexpr double kPi = 3.14159265358979323846;
 
 // sum_{n>=1} (-w)^n / (n n!), to full precision.
 cd series_sum(cd w) {

@@ -8,6 +8,7 @@
 
 #include "cont/periodic/collocation_mesh.hpp"
 #include "ship/hydro/free_surface_green.hpp"
+#include "ship/math/constants.hpp"
 
 namespace ship {
 
@@ -15,7 +16,6 @@ namespace {
 
 using cd = std::complex<double>;
 using Vec2 = Eigen::Vector2d;
-constexpr double kPi = 3.14159265358979323846;
 
 struct Segment {
   Vec2 p1, p2, mid, tangent, normal;  // normal out of the body, into the fluid

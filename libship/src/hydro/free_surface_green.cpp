@@ -3,12 +3,11 @@
 #include <cmath>
 
 #include "ship/hydro/exponential_integral.hpp"
+#include "ship/math/constants.hpp"
 
 namespace ship {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 GreenValue free_surface_green_regular(double y, double z, double eta, double zeta, double nu) {
   using cd = std::complex<double>;

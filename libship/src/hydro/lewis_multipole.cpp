@@ -10,13 +10,13 @@
 #include "cont/core/errors.hpp"
 #include "cont/periodic/collocation_mesh.hpp"
 #include "ship/hydro/exponential_integral.hpp"
+#include "ship/math/constants.hpp"
 
 namespace ship {
 
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 const cd kI(0.0, 1.0);
 
 // The singularity at the origin and its gradient at a point (y >= 0, z <= 0) of the starboard

@@ -7,12 +7,13 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "ship/math/constants.hpp"
+
 namespace ship {
 
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 
 // Polynomial sum_j c_j s^j at s.
 cd polyval(const Eigen::VectorXd& c, cd s) {

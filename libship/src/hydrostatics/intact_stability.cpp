@@ -5,12 +5,11 @@
 #include <sstream>
 
 #include "cont/core/errors.hpp"
+#include "ship/math/constants.hpp"
 
 namespace ship {
 
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // Trapezoidal integral of GZ from 0 to `limit` on the curve's grid, the last interval cut at
 // `limit` with GZ interpolated linearly.

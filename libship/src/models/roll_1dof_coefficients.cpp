@@ -31,13 +31,6 @@ double RollCoefficients::roll_period() const {
 
 namespace {
 
-std::string text(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
 void check_finite(const char* key, double v) {
   if (!std::isfinite(v)) throw cont::InputError("roll", key, "must be a finite number");
 }
@@ -53,8 +46,9 @@ RollCoefficients roll_coefficients(const Ship& ship, const RollInputs& in) {
   if (in.roll_period) {
     period = *in.roll_period;
     if (!(period > 0.0) || !std::isfinite(period))
-      throw cont::InputError("roll", "roll_period",
-                             "the natural roll period must be > 0 s, got " + text(period));
+      throw cont::InputError(
+          "roll", "roll_period",
+          "the natural roll period must be > 0 s, got " + cont::format_number(period));
     prov.push_back({"roll.roll_period", period, "s", Provenance::Given, "given on input"});
   } else if (std::isfinite(ship.dynamics().roll_period)) {
     // The ship's period: given, or derived / estimated by the ship file (dynamics.hpp).
@@ -99,13 +93,13 @@ RollCoefficients roll_coefficients(const Ship& ship, const RollInputs& in) {
       from_ship(in.extinction_b, ship_damping ? ship_damping->extinction_b() : 0.0, "extinction_b",
                 b_deg_given ? "roll_damping.b_deg" : "roll_damping.b", "1/rad");
   if (c.extinction_a < 0.0)
-    throw cont::InputError(
-        "roll", "extinction_a",
-        "the linear extinction coefficient must be >= 0, got " + text(c.extinction_a));
+    throw cont::InputError("roll", "extinction_a",
+                           "the linear extinction coefficient must be >= 0, got " +
+                               cont::format_number(c.extinction_a));
   if (c.extinction_b < 0.0)
-    throw cont::InputError(
-        "roll", "extinction_b",
-        "the quadratic extinction coefficient must be >= 0, got " + text(c.extinction_b));
+    throw cont::InputError("roll", "extinction_b",
+                           "the quadratic extinction coefficient must be >= 0, got " +
+                               cont::format_number(c.extinction_b));
   c.damping = linear_roll_damping(c.extinction_a, c.natural_frequency);
   c.quadratic_damping = quadratic_roll_damping(c.extinction_b);
   prov.push_back({"roll.damping", c.damping, "1/s", Provenance::Derived,
@@ -130,7 +124,7 @@ RollCoefficients roll_coefficients(const Ship& ship, const RollInputs& in) {
   if (c.gm_variation < 0.0)
     throw cont::InputError(
         "roll", "gm_variation",
-        "the GM variation amplitude M must be >= 0, got " + text(c.gm_variation));
+        "the GM variation amplitude M must be >= 0, got " + cont::format_number(c.gm_variation));
   c.gz_cubic = take(in.gz_cubic, kAssumedGzCubic, "gz_cubic", "1/rad^2",
                     "estimated: assumed beta = 0 (linear restoring; the GZ curve of this ship "
                     "is not computed yet)");
@@ -159,9 +153,9 @@ double fit_gz_cubic(const std::vector<double>& heel, const std::vector<double>& 
     ++used;
   }
   if (used < 2)
-    throw cont::InputError(
-        "gz", "table",
-        "fewer than two non-zero heel angles within " + text(max_angle) + " rad for the cubic fit");
+    throw cont::InputError("gz", "table",
+                           "fewer than two non-zero heel angles within " +
+                               cont::format_number(max_angle) + " rad for the cubic fit");
   return num / den;
 }
 

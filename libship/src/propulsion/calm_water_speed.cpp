@@ -9,34 +9,31 @@ namespace ship {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 double rate_or_throw(const Ship& ship, double speed, const std::string& key, double shown,
                      const std::string& what) {
   if (!std::isfinite(speed) || speed <= 0.0)
-    throw cont::InputError(ship.source(), key,
-                           what + " must be positive and finite, got " + fmt(shown));
+    throw cont::InputError(
+        ship.source(), key,
+        what + " must be positive and finite, got " + cont::format_number(shown));
   const double n = propeller_rate_for_speed(
       ship.propeller().thrust_polynomial(ship.water_density()), ship.resistance(), speed);
   const auto& max_rate = ship.propeller().max_rate();
   if (std::isnan(n)) {
     throw cont::InputError(ship.source(), key,
-                           "the propeller cannot reach " + what + " = " + fmt(shown) +
+                           "the propeller cannot reach " + what + " = " +
+                               cont::format_number(shown) +
                                ": no positive rate gives T(u0; n) = R(u0)");
   }
   if (max_rate && n > *max_rate) {
     const double u_max = calm_water_speed(ship, *max_rate);
     const double fn_max = u_max / std::sqrt(kGravity * ship.length());
-    throw cont::InputError(
-        ship.source(), key,
-        "the propeller cannot reach " + what + " = " + fmt(shown) + ": it needs n = " + fmt(n) +
-            " 1/s > propeller.max_rate = " + fmt(*max_rate) +
-            " 1/s; maximum reachable Fn = " + fmt(fn_max) + " (u0 = " + fmt(u_max) + " m/s)");
+    throw cont::InputError(ship.source(), key,
+                           "the propeller cannot reach " + what + " = " +
+                               cont::format_number(shown) +
+                               ": it needs n = " + cont::format_number(n) +
+                               " 1/s > propeller.max_rate = " + cont::format_number(*max_rate) +
+                               " 1/s; maximum reachable Fn = " + cont::format_number(fn_max) +
+                               " (u0 = " + cont::format_number(u_max) + " m/s)");
   }
   return n;
 }
@@ -59,7 +56,7 @@ double propeller_rate_for_froude_number(const Ship& ship, double fn) {
 double calm_water_speed(const Ship& ship, double rate) {
   if (!std::isfinite(rate) || rate <= 0.0)
     throw cont::InputError(ship.source(), "propeller rate",
-                           "must be positive and finite [1/s], got " + fmt(rate));
+                           "must be positive and finite [1/s], got " + cont::format_number(rate));
   const ThrustPolynomial tp = ship.propeller().thrust_polynomial(ship.water_density());
   const Resistance& r = ship.resistance();
   const auto g = [&](double u) { return tp(u, rate) - r(u); };
@@ -75,7 +72,7 @@ double calm_water_speed(const Ship& ship, double rate) {
     if (hi > 1000.0)
       throw cont::NumericalError("calm_water_speed",
                                  "no speed up to 1000 m/s balances thrust and resistance at n = " +
-                                     fmt(rate) + " 1/s (marching bracket search)");
+                                     cont::format_number(rate) + " 1/s (marching bracket search)");
   }
   // Safeguarded Newton: accept the Newton step only inside the bracket, else bisect.
   double u = 0.5 * (lo + hi);
@@ -93,8 +90,9 @@ double calm_water_speed(const Ship& ship, double rate) {
     u = next;
   }
   throw cont::NumericalError(
-      "calm_water_speed", "safeguarded Newton did not converge in 200 iterations at n = " +
-                              fmt(rate) + " 1/s, bracket [" + fmt(lo) + ", " + fmt(hi) + "] m/s");
+      "calm_water_speed",
+      "safeguarded Newton did not converge in 200 iterations at n = " + cont::format_number(rate) +
+          " 1/s, bracket [" + cont::format_number(lo) + ", " + cont::format_number(hi) + "] m/s");
 }
 
 double nominal_froude_number(const Ship& ship, double rate) {

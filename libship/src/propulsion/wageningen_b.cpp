@@ -8,13 +8,13 @@ namespace ship {
 
 namespace {
 
-struct Term {
+struct KtKqTerm {
   double c;
   int s, t, u, v;  // powers of J, P/D, A_E/A_0, Z
 };
 
 // Oosterveld & van Oossanen (1975), K_T coefficients (Re = 2e6).
-constexpr Term kThrustTerms[] = {
+constexpr KtKqTerm kThrustTerms[] = {
     {0.00880496, 0, 0, 0, 0},   {-0.204554, 1, 0, 0, 0},    {0.166351, 0, 1, 0, 0},
     {0.158114, 0, 2, 0, 0},     {-0.147581, 2, 0, 1, 0},    {-0.481497, 1, 1, 1, 0},
     {0.415437, 0, 2, 1, 0},     {0.0144043, 0, 0, 0, 1},    {-0.0530054, 2, 0, 0, 1},
@@ -40,7 +40,7 @@ double ipow(double x, int p) {
 
 double wageningen_b_thrust_coefficient(const WageningenB& p, double j) {
   double kt = 0.0;
-  for (const Term& term : kThrustTerms)
+  for (const KtKqTerm& term : kThrustTerms)
     kt += term.c * ipow(j, term.s) * ipow(p.pitch_ratio, term.t) *
           ipow(p.blade_area_ratio, term.u) * ipow(static_cast<double>(p.blades), term.v);
   return kt;

@@ -4,28 +4,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "../detail/csv_cells.hpp"
 #include "cont/core/errors.hpp"
 
 namespace ship {
-
-namespace {
-std::string trim(std::string_view s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
-  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
-  return std::string(s.substr(a, b - a));
-}
-std::vector<std::string> cells_of(std::string_view line) {
-  std::vector<std::string> c;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i <= line.size(); ++i)
-    if (i == line.size() || line[i] == ',') {
-      c.push_back(trim(line.substr(start, i - start)));
-      start = i + 1;
-    }
-  return c;
-}
-}  // namespace
 
 ScatterTable parse_scatter_table_csv(std::string_view text, std::string_view source) {
   ScatterTable t;
@@ -54,8 +36,8 @@ ScatterTable parse_scatter_table_csv(std::string_view text, std::string_view sou
   while (pos <= text.size()) {
     const std::size_t end = std::min(text.find('\n', pos), text.size());
     ++line_no;
-    const std::string line = trim(text.substr(pos, end - pos));
-    if (!line.empty() && line[0] != '#') rows.emplace_back(line_no, cells_of(line));
+    const std::string line = detail::trim(text.substr(pos, end - pos));
+    if (!line.empty() && line[0] != '#') rows.emplace_back(line_no, detail::split_cells(line));
     if (end == text.size()) break;
     pos = end + 1;
   }

@@ -84,6 +84,11 @@ struct BroachingThreshold {
 /// c/L, 1 rad, c/L, 1 rad.
 cont::Vec broaching_state_scale(const ship::FourDof& model);
 
+/// The model's default parameters with the nominal Froude number, autopilot course [rad] and
+/// steepness H/lambda set.
+cont::Vec four_dof_parameters(const ship::FourDof& model, double fn, double course,
+                              double steepness);
+
 /// The threshold at autopilot course chi_c [rad] and steepness H/lambda (the model's lambda/L).
 /// Throws cont::InputError for a bad course or steepness, cont::NumericalError("broaching
 /// threshold", ...) if the search range is empty or the same fate is found at both ends. A

@@ -32,4 +32,7 @@ class NumericalError : public std::runtime_error {
   std::string algorithm_, tried_;
 };
 
+/// A number in a message for people: 10 significant digits ("0.3097694269", "1e-10").
+std::string format_number(double v);
+
 }  // namespace cont

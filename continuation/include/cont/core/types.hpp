@@ -4,6 +4,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <complex>
+#include <limits>
+#include <numbers>
 
 namespace cont {
 
@@ -13,5 +15,8 @@ using SpMat = Eigen::SparseMatrix<double>;  // column-major, int indices (what U
 using CVec = Eigen::VectorXcd;
 using CMat = Eigen::MatrixXcd;
 using Complex = std::complex<double>;
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace cont

@@ -12,6 +12,13 @@
 
 namespace cont {
 
+/// Weight of the period in the arclength inner product of orbit families, the same for
+/// collocation and shooting so that one ArclengthSettings traces a family alike with both (the
+/// state is measured in L2 over tau in [0, 1], the parameters with weight 1). AUTO gives the
+/// period weight 0; a small positive weight keeps the metric definite while letting the period
+/// grow fast near homoclinic limits.
+inline constexpr double kPeriodArclengthWeight = 0.01;
+
 struct FloquetMultipliers {
   CVec values;        // sorted by decreasing modulus (inf where the modulus overflows)
   Vec log_modulus;    // ln |mu| of each, finite even where values overflow

@@ -17,10 +17,11 @@
 
 #include <limits>
 
+#include "ship/math/constants.hpp"
+
 namespace ship {
 
 inline constexpr double kGravity = 9.80665;  // m/s^2 (standard gravity)
-inline constexpr double kPi = 3.14159265358979323846;
 
 struct RegularWave {
   double length = 0.0;                                     // lambda [m]
