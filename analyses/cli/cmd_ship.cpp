@@ -94,6 +94,8 @@ class ShipCommand : public Command {
   int run(const Invocation& invocation) override {
     if (hydrostatics_app_->parsed()) return hydrostatics_->run(invocation);
     const ship::Ship s = ship::load_ship(ship_, loading_.loading());
+    for (const auto& w : s.warnings())
+      invocation.err << "capsize: warning: " << s.source() << ": " << w << '\n';
     if (json_) {
       nlohmann::json coefficients = nlohmann::json::array();
       for (const auto& c : s.coefficients()) coefficients.push_back(coefficient_json(c));
@@ -106,6 +108,7 @@ class ShipCommand : public Command {
                                   {"surge_added_mass", s.surge_added_mass()},
                                   {"water_density", s.water_density()},
                                   {"coefficients", coefficients},
+                                  {"warnings", s.warnings()},
                                   {"derived", derived_json(s)}});
     } else {
       print_table(invocation.out, s);

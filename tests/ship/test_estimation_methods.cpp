@@ -144,4 +144,34 @@ TEST(ResistanceFit, RecoversAnExactPolynomial) {
   EXPECT_NEAR(fit.polynomial.derivative(4.0), 3000.0 * 4 - 60.0 * 16 + 15.0 * 256, 1e-6);
 }
 
+TEST(ResistanceFit, ChebyshevColumnsKeepDegreeTenExact) {
+  // A degree-5 curve fitted by degree 10 over 0-20 m/s: the extra coefficients vanish to
+  // round-off (monomial columns u^10 would leave the QR with a condition number near 1e12).
+  const auto curve = [](double u) {
+    return 1500.0 * u * u - 20.0 * u * u * u + 3.0 * std::pow(u, 5);
+  };
+  const ship::ResistanceFit fit = ship::fit_resistance_polynomial(curve, 1.0, 20.0, 10);
+  EXPECT_EQ(fit.degree, 10);
+  EXPECT_LT(fit.max_relative_error, 1e-10);
+  EXPECT_NEAR(fit.polynomial.coefficients()[5], 3.0, 1e-6);
+  EXPECT_NEAR(fit.polynomial.coefficients()[10], 0.0, 1e-12);
+}
+
+TEST(ResistanceFit, LowestDegreeWithinTheTolerance) {
+  const auto quartic = [](double u) { return 1500.0 * u * u + 3.0 * std::pow(u, 4); };
+  const auto fit = ship::fit_resistance_lowest_degree(quartic, 1.0, 12.0, 1e-6, 3, 10);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->degree, 4);  // degree 3 misses 1e-6
+  EXPECT_GT(ship::fit_resistance_polynomial(quartic, 1.0, 12.0, 3).max_relative_error, 1e-6);
+  // A tolerance no degree meets: the fit with the smallest error, for the caller to warn about.
+  const auto loose = ship::fit_resistance_lowest_degree(quartic, 1.0, 12.0, 0.0, 3, 3);
+  ASSERT_TRUE(loose.has_value());
+  EXPECT_EQ(loose->degree, 3);
+  // A resistance that falls beyond 8.3 m/s: every close fit falls too, so none is taken.
+  const auto falling = [](double u) { return 1000.0 * u * u - 80.0 * u * u * u; };
+  EXPECT_FALSE(ship::fit_resistance_lowest_degree(falling, 1.0, 12.0, 0.05, 3, 10).has_value());
+  EXPECT_TRUE(ship::positive_and_increasing(ship::Resistance({0.0, 0.0, 1.0}), 12.0));
+  EXPECT_FALSE(ship::positive_and_increasing(ship::Resistance({0.0, 0.0, 1000.0, -80.0}), 12.0));
+}
+
 }  // namespace

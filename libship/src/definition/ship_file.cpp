@@ -31,8 +31,8 @@ using namespace detail;
 struct ResistanceOptions {
   HoltropMennenHull holtrop;  // also used for the wake and thrust-deduction estimates
   bool holtrop_method = false;
-  double max_froude_number = kDefaultFitFroudeNumber;
-  int degree = kDefaultFitDegree;
+  std::optional<double> max_froude_number;  // else holtrop_mennen_fit_froude_number(C_P)
+  std::optional<int> degree;                // else the lowest that fits (ship_file_parts.hpp)
 };
 
 // particulars.kg or .gm of the override replaces both of the file's, with its [sources] note.
@@ -267,7 +267,7 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
     if (auto d = rt->integer("degree")) {
       if (*d < 3 || *d > 8) rt->fail("degree", "must lie in [3, 8], got " + std::to_string(*d));
       ro.degree = static_cast<int>(*d);
-      rec.given("resistance.degree", ro.degree, "-");
+      rec.given("resistance.degree", *ro.degree, "-");
     }
     if (auto v = optional_in(*rt, "waterline_length", 0.9 * L, 1.2 * L, false, false,
                              "L_WL, between 0.9 and 1.2 L_bp [m]")) {
@@ -351,28 +351,56 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
     for (std::size_t i = 0; i < poly->size(); ++i)
       rec.given("resistance.polynomial[" + std::to_string(i) + "]", (*poly)[i], polynomial_unit(i));
   } else if (ro.holtrop_method) {
-    const double u_max = ro.max_froude_number * sqrt_gl;
-    const ResistanceFit fit = fit_resistance_polynomial(
-        [&](double u) { return holtrop.resistance(u).total; }, 0.1 * sqrt_gl, u_max, ro.degree);
-    for (int i = 1; i <= 200; ++i) {
-      const double u = u_max * i / 200.0, du = u_max / 200.0;
-      if (!(fit.polynomial(u) > 0.0) || !(fit.polynomial(u) > fit.polynomial(u - du)))
-        rt->fail("degree",
-                 "the fitted resistance polynomial of degree " + std::to_string(ro.degree) +
-                     " is not positive and increasing up to Fn = " + fmt(ro.max_froude_number) +
-                     "; choose another degree or max_froude_number");
+    const HoltropMennenCoefficients& c = holtrop.coefficients();
+    const double fn_max =
+        ro.max_froude_number.value_or(holtrop_mennen_fit_froude_number(c.prismatic));
+    const double u_max = fn_max * sqrt_gl;
+    const auto curve = [&](double u) { return holtrop.resistance(u).total; };
+    std::optional<ResistanceFit> fit;
+    if (ro.degree) {
+      fit = fit_resistance_polynomial(curve, 0.1 * sqrt_gl, u_max, *ro.degree);
+      if (!positive_and_increasing(fit->polynomial, u_max))
+        rt->fail("degree", "the fitted resistance polynomial of degree " +
+                               std::to_string(*ro.degree) +
+                               " is not positive and increasing up to Fn = " + fmt(fn_max) +
+                               "; choose another degree or max_froude_number");
+    } else {
+      fit = fit_resistance_lowest_degree(curve, 0.1 * sqrt_gl, u_max, kFitTolerance, kFitMinDegree,
+                                         kFitMaxDegree);
+      if (!fit)
+        rt->fail("method", "no polynomial of degree " + std::to_string(kFitMinDegree) + " to " +
+                               std::to_string(kFitMaxDegree) +
+                               " fitted to Holtrop-Mennen is positive and increasing up to Fn = " +
+                               fmt(fn_max) + "; give degree and max_froude_number, or polynomial");
+      rec.derived("resistance.degree", fit->degree, "-",
+                  "lowest degree in [" + std::to_string(kFitMinDegree) + ", " +
+                      std::to_string(kFitMaxDegree) +
+                      "] whose fit is positive and increasing with max relative error <= " +
+                      percent(kFitTolerance) + " (else the smallest error)");
     }
-    data.resistance = fit.polynomial;
-    const std::string how =
+    if (!ro.max_froude_number)
+      rec.derived("resistance.max_froude_number", fn_max, "-",
+                  "Holtrop & Mennen's (1982, table 1) range for C_P = " + fmt(c.prismatic, 3) +
+                      " (" + fmt(holtrop_mennen_max_froude_number(c.prismatic), 3) +
+                      "), at most 0.40 where R_W-A ends; above it the polynomial is extrapolated");
+    data.resistance = fit->polynomial;
+    std::string how =
         "Holtrop & Mennen (1982), Holtrop (1984) with the ITTC-1957 line, "
         "least-squares fit of sum_{i=2}^" +
-        std::to_string(ro.degree) + " r_i u^i over 0 < Fn <= " + fmt(ro.max_froude_number) +
-        " (max relative error " + percent(fit.max_relative_error) + " for Fn >= 0.1)";
+        std::to_string(fit->degree) + " r_i u^i over 0 < Fn <= " + fmt(fn_max) +
+        " (max relative error " + percent(fit->max_relative_error) + " for Fn >= 0.1)";
+    if (fit->max_relative_error > kFitTolerance) {
+      const std::string warning = "the Holtrop-Mennen fit of degree " +
+                                  std::to_string(fit->degree) + " deviates by up to " +
+                                  percent(fit->max_relative_error) + " (more than " +
+                                  percent(kFitTolerance) + ") for 0.1 <= Fn <= " + fmt(fn_max);
+      how += "; WARNING: " + warning;
+      data.warnings.push_back("resistance.fit_max_relative_error: " + warning);
+    }
     const auto& r = data.resistance.coefficients();
     for (std::size_t i = 0; i < r.size(); ++i)
       rec.estimated("resistance.polynomial[" + std::to_string(i) + "]", r[i], polynomial_unit(i),
                     how);
-    const HoltropMennenCoefficients& c = holtrop.coefficients();
     if (!hm.wetted_surface)
       rec.estimated("resistance.wetted_surface", c.wetted_surface, "m^2",
                     "Holtrop & Mennen (1982) regression");
@@ -383,9 +411,8 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
                   "1 + k1, Holtrop (1984) regression");
     rec.estimated("resistance.correlation_allowance", c.correlation_allowance, "-",
                   "C_A, Holtrop & Mennen (1982)");
-    rec.derived(
-        "resistance.fit_max_relative_error", fit.max_relative_error, "-",
-        "max |R_fit - R_Holtrop| / R_Holtrop for 0.1 <= Fn <= " + fmt(ro.max_froude_number));
+    rec.derived("resistance.fit_max_relative_error", fit->max_relative_error, "-",
+                "max |R_fit - R_Holtrop| / R_Holtrop for 0.1 <= Fn <= " + fmt(fn_max));
   } else {
     rt->fail("polynomial",
              "missing; expected polynomial = [r0, r1, ...] (R(u) = sum r_i u^i, N) or method = "

@@ -24,8 +24,11 @@ namespace ship::detail {
 constexpr double kConsistencyTolerance = 0.02;
 constexpr double kDefaultDensity = 1025.0;        // sea water [kg/m^3]
 constexpr double kDefaultViscosity = 1.18831e-6;  // sea water at 15 deg C [m^2/s] (ITTC)
-constexpr double kDefaultFitFroudeNumber = 0.7;   // upper end of the resistance fit
-constexpr int kDefaultFitDegree = 8;
+// Holtrop-Mennen fit without `degree`: the lowest degree up to kFitMaxDegree within
+// kFitTolerance, a warning above it.
+constexpr double kFitTolerance = 0.05;
+constexpr int kFitMinDegree = 3;
+constexpr int kFitMaxDegree = 10;
 constexpr double kDefaultWakeFroudeNumber = 0.35;  // speed at which w_P is estimated
 constexpr int kDefaultParametricStations = 41;
 constexpr int kDefaultWigleyStations = 101;

@@ -121,4 +121,20 @@ HoltropMennenResistance HoltropMennen::resistance(double speed) const {
   return r;
 }
 
+double holtrop_mennen_max_froude_number(double prismatic) {
+  // (C_P, Fn_max) corners of table 1: container ships / destroyers to C_P 0.67, cargo liners to
+  // 0.75, tankers and bulk carriers to 0.85.
+  constexpr double kCp[] = {0.67, 0.75, 0.85}, kFn[] = {0.45, 0.30, 0.24};
+  if (prismatic <= kCp[0]) return kFn[0];
+  for (int i = 1; i < 3; ++i)
+    if (prismatic <= kCp[i])
+      return kFn[i - 1] + (prismatic - kCp[i - 1]) / (kCp[i] - kCp[i - 1]) * (kFn[i] - kFn[i - 1]);
+  return kFn[2];
+}
+
+double holtrop_mennen_fit_froude_number(double prismatic) {
+  constexpr double kWaveFormulaChange = 0.40;  // end of R_W-A (wave_resistance)
+  return std::min(kWaveFormulaChange, holtrop_mennen_max_froude_number(prismatic));
+}
+
 }  // namespace ship

@@ -38,6 +38,7 @@ class Ship {
     double water_density = 1025.0;            // rho [kg/m^3]
     double kinematic_viscosity = 1.18831e-6;  // nu [m^2/s]
     std::vector<Coefficient> coefficients;
+    std::vector<std::string> warnings;  // estimates used outside their accuracy, one line each
   };
 
   explicit Ship(Data data) : d_(std::move(data)) {}
@@ -77,6 +78,9 @@ class Ship {
 
   /// Every number of the definition with unit and provenance, for `capsize ship check`.
   const std::vector<Coefficient>& coefficients() const { return d_.coefficients; }
+  /// Estimates that the definition uses although they miss their accuracy (e.g. a resistance fit
+  /// worse than 5 %), one line each, starting with the dotted key; also in coefficients().
+  const std::vector<std::string>& warnings() const { return d_.warnings; }
   /// The coefficient with this dotted key, or nullptr.
   const Coefficient* find_coefficient(const std::string& key) const;
 

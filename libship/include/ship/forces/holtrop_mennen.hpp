@@ -89,4 +89,15 @@ class HoltropMennen {
   HoltropMennenCoefficients c_;
 };
 
+/// Upper end of Holtrop & Mennen's (1982, table 1) range for ships of this prismatic
+/// coefficient: Fn 0.45 for C_P <= 0.67 (container ships), 0.30 at C_P 0.75 (cargo liners), 0.24
+/// from C_P 0.85 on (tankers and bulk carriers), linear in C_P in between so that the range does
+/// not jump with C_P.
+double holtrop_mennen_max_froude_number(double prismatic);
+
+/// Upper end of a smooth fit of Holtrop-Mennen's total resistance: the range above, ended at
+/// Fn 0.40 where R_W-A gives way to the interpolation towards R_W-B (dR/du jumps there, by a factor
+/// of about 5 for C_P ~ 0.55, which no low-degree polynomial follows).
+double holtrop_mennen_fit_froude_number(double prismatic);
+
 }  // namespace ship

@@ -4,6 +4,7 @@
 // Templated evaluation (Horner) so that models differentiate through it with AutoDiff.
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace ship {
@@ -34,15 +35,29 @@ struct ResistanceFit {
   Resistance polynomial;
   double speed_min = 0.0, speed_max = 0.0;  // fit range [m/s]
   double max_relative_error = 0.0;          // max |R_fit - R| / R over the fit range
+  int degree = 0;
 };
 
 /// Least-squares fit of R(u) = sum_{i=2}^{degree} r_i u^i (r_0 = r_1 = 0: resistance vanishes
 /// quadratically at rest) to `curve` sampled at `samples` equally spaced speeds in
 /// [speed_max/samples, speed_max], each sample weighted by 1/R so that the relative error is
-/// balanced over the range. Solved by column-pivoted QR on the scaled Vandermonde matrix.
-/// max_relative_error is measured on the samples with u >= speed_min.
+/// balanced over the range. R/u^2 is written in Chebyshev polynomials of 2u/speed_max - 1, whose
+/// columns stay well conditioned at every degree, solved by column-pivoted QR and converted to
+/// the r_i. max_relative_error is measured on the samples with u >= speed_min.
 ResistanceFit fit_resistance_polynomial(const std::function<double(double)>& curve,
                                         double speed_min, double speed_max, int degree,
                                         int samples = 400);
+
+/// Whether R is positive and increasing on (0, speed_max], tested at 200 equal steps: a
+/// resistance that falls with speed gives a calm-water speed that is not unique.
+bool positive_and_increasing(const Resistance& resistance, double speed_max);
+
+/// The lowest degree in [min_degree, max_degree] whose fit (fit_resistance_polynomial over
+/// [speed_min, speed_max]) is positive and increasing on (0, speed_max] and has a
+/// max_relative_error <= tolerance. If no degree meets the tolerance, the positive and increasing
+/// fit with the smallest error (the caller warns); nullopt if no degree gives one.
+std::optional<ResistanceFit> fit_resistance_lowest_degree(
+    const std::function<double(double)>& curve, double speed_min, double speed_max,
+    double tolerance, int min_degree, int max_degree);
 
 }  // namespace ship
