@@ -185,7 +185,21 @@ TEST(CliContinue, FourDofSurfRidingFoldIsSurge1Dofs) {
 
 TEST(CliShip, CheckPrintsProvenance) {
   for (const char* name : {"a2-purse-seiner", "box-barge"}) {
-    const json j = run_json({"ship", "check", name, "--json"});
+    const auto r = cli_test::run({"ship", "check", name, "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(r.out);
+    // The A-2's Holtrop-Mennen fit (degree 8 to Fn 0.7, chosen in its file) misses 5 %: one
+    // warning on stderr and in the JSON; the box barge's given polynomial has none.
+    const bool fitted = std::string(name) == "a2-purse-seiner";
+    EXPECT_EQ(r.err_lines().size(), fitted ? 1u : 0u) << r.err;
+    EXPECT_EQ(j["warnings"].size(), fitted ? 1u : 0u);
+    if (fitted) {
+      EXPECT_EQ(r.err.rfind("capsize: warning: builtin:a2-purse-seiner: "
+                            "resistance.fit_max_relative_error: ",
+                            0),
+                0u)
+          << r.err;
+    }
     EXPECT_EQ(j["name"], name);
     EXPECT_EQ(j["valid"], true);
     std::set<std::string> provenances;

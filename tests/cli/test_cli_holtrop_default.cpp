@@ -10,7 +10,7 @@
 
 namespace {
 
-const std::string kCargoShip = R"(name = "cargo-100m"
+const std::string kCargoShip = R"toml(name = "cargo-100m"
 description = "A plain 100 m cargo ship, C_b 0.70 (issue 19)"
 [particulars]
 length_bp = 100.0
@@ -30,7 +30,7 @@ count = 1
 pitch_ratio = 0.8
 blade_area_ratio = 0.55
 blades = 4
-)";
+)toml";
 
 // The number printed after `key` in the `ship check` table.
 double printed(const std::string& out, const std::string& key) {
