@@ -54,7 +54,11 @@ TEST(CliSurfRidingExact, SingleCaseJsonKeysAreTheLibrarysValues) {
       seiner, ship::RegularWave::from_ratios(seiner.length(), 1.5, 0.08));
   EXPECT_DOUBLE_EQ(both["fn_cr_exact"].get<double>(), t.fn_cr);
   EXPECT_DOUBLE_EQ(both["fn_cr"].get<double>(), m.fn_cr);
-  EXPECT_DOUBLE_EQ(both["difference"].get<double>(), t.fn_cr - m.fn_cr);
+  // The difference of the two printed values, exactly: each of them agrees with the library to
+  // 4 ulp only, which the subtraction of two numbers 1 % apart magnifies 100 times.
+  EXPECT_EQ(both["difference"].get<double>(),
+            both["fn_cr_exact"].get<double>() - both["fn_cr"].get<double>());
+  EXPECT_NEAR(both["difference"].get<double>(), t.fn_cr - m.fn_cr, 1e-15);
 }
 
 TEST(CliSurfRidingExact, SimulationGivesTheSameKeysWithinItsTolerance) {
