@@ -100,26 +100,27 @@ class RiskCommand : public Command {
             {"failure", r.failure}};
   }
 
-  static bool run_from_json(const nlohmann::json& j, analyses::RiskRun& r) {
-    using analyses::Checkpoint;
-    try {
-      r.seed = j.at("seed").get<std::uint64_t>();
-      const std::string outcome = j.at("outcome").get<std::string>();
-      for (auto o : {analyses::FourDofOutcome::Periodic, analyses::FourDofOutcome::SurfRiding,
-                     analyses::FourDofOutcome::Broaching, analyses::FourDofOutcome::Capsize,
-                     analyses::FourDofOutcome::Undetermined})
-        if (analyses::to_string(o) == outcome) r.outcome = o;
-      if (!j.at("capsize_time").is_null()) r.capsize_time = Checkpoint::number(j["capsize_time"]);
-      if (!j.at("broaching_time").is_null())
-        r.broaching_time = Checkpoint::number(j["broaching_time"]);
-      r.max_roll = Checkpoint::number(j.at("max_roll"));
-      r.max_heading_deviation = Checkpoint::number(j.at("max_heading_deviation"));
-      r.t_reached = Checkpoint::number(j.at("t_reached"));
-      r.failure = j.at("failure").get<std::string>();
-    } catch (const nlohmann::json::exception&) {
-      return false;
+  // Every field is read by type (a wrong one is an InputError naming the line and the key).
+  static analyses::RiskRun run_from_json(const analyses::CheckpointValue& j) {
+    analyses::RiskRun r;
+    r.seed = j["seed"].count();
+    const std::string outcome = j["outcome"].text();
+    std::string known;
+    for (auto o : {analyses::FourDofOutcome::Periodic, analyses::FourDofOutcome::SurfRiding,
+                   analyses::FourDofOutcome::Broaching, analyses::FourDofOutcome::Capsize,
+                   analyses::FourDofOutcome::Undetermined}) {
+      if (analyses::to_string(o) == outcome) r.outcome = o;
+      known += (known.empty() ? "" : ", ") + analyses::to_string(o);
     }
-    return true;
+    if (analyses::to_string(r.outcome) != outcome)
+      j["outcome"].reject("must be one of " + known + ", not \"" + outcome + "\"");
+    r.capsize_time = j["capsize_time"].optional_number();
+    r.broaching_time = j["broaching_time"].optional_number();
+    r.max_roll = j["max_roll"].number();
+    r.max_heading_deviation = j["max_heading_deviation"].number();
+    r.t_reached = j["t_reached"].number();
+    r.failure = j["failure"].text();
+    return r;
   }
 
   static nlohmann::json estimate_json(const analyses::ProportionEstimate& e) {
@@ -272,16 +273,18 @@ int RiskCommand::run(const Invocation& invocation) {
     identity.erase("confidence");
     identity["command"] = "risk";
     identity["version"] = analyses::version();
-    checkpoint = std::make_unique<analyses::Checkpoint>(checkpoint_, identity);
-    for (const auto& [i, record] : checkpoint->completed()) {
-      if (i >= results.size()) continue;  // a longer study: its extra runs are kept in the file
-      if (!run_from_json(record, results[i]) || results[i].seed != seed0 + i)
-        throw cont::InputError(
-            "--checkpoint", checkpoint_,
-            "holds a record of run " + std::to_string(i) + " that does not fit this study");
-      have[i] = true;
-      ++resumed;
-    }
+    checkpoint = std::make_unique<analyses::Checkpoint>(
+        checkpoint_, identity, [&](std::size_t i, const analyses::CheckpointValue& record) {
+          const analyses::RiskRun run = run_from_json(record);
+          if (run.seed != seed0 + i)
+            record["seed"].reject("is " + std::to_string(run.seed) + ", run " + std::to_string(i) +
+                                  " of this study has the seed " + std::to_string(seed0 + i));
+          if (i >= results.size()) return;  // a longer study: its extra runs stay in the file
+          results[i] = run;
+          have[i] = true;
+          ++resumed;
+        });
+    checkpoint->report(invocation.err, resumed, results.size(), "runs");
   }
   const double setup_s = clock.seconds();
   {
@@ -333,6 +336,10 @@ int RiskCommand::run(const Invocation& invocation) {
     nlohmann::json meta = analyses::run_metadata("risk", invocation.arguments);
     meta["inputs"] = inputs;
     meta["results"] = estimates;
+    if (checkpoint) {
+      meta["checkpoint"] = checkpoint_;
+      meta["resumed"] = resumed;
+    }
     meta["outputs"] = {"runs.csv", "metadata.json"};
     meta["timings_s"] = {{"setup", setup_s}, {"runs", runs_s}, {"total", clock.seconds()}};
     analyses::write_json(out->file("metadata.json"), meta);

@@ -324,30 +324,29 @@ class SurfRidingCommand : public Command {
     return {{"cases", cases}, {"failures", line.failures}, {"first_failure", line.first_failure}};
   }
 
-  static bool line_from_json(const nlohmann::json& j, std::size_t size, ThresholdLine& line) {
-    using analyses::Checkpoint;
-    try {
-      const auto& cases = j.at("cases");
-      if (cases.size() != size) return false;
-      for (const auto& a : cases) {
-        if (a.size() != 13) return false;
-        ThresholdCase c;
-        double* fields[] = {
-            &c.lambda_over_l, &c.steepness,   &c.celerity,   &c.surge_force_amplitude,
-            &c.fn_existence,  &c.fn_cr_exact, &c.bracket_lo, &c.bracket_hi,
-            &c.n_cr,          &c.u_cr};
-        for (std::size_t k = 0; k < 10; ++k) *fields[k] = Checkpoint::number(a[k]);
-        c.fate_lo = a[10].get<std::string>();
-        c.fate_hi = a[11].get<std::string>();
-        c.evaluations = a[12].get<int>();
-        line.cases.push_back(std::move(c));
-      }
-      line.failures = j.at("failures").get<std::size_t>();
-      line.first_failure = j.at("first_failure").get<std::string>();
-    } catch (const nlohmann::json::exception&) {
-      return false;
+  // Every field is read by type (a wrong one is an InputError naming the line and the key).
+  static ThresholdLine line_from_json(const analyses::CheckpointValue& j, std::size_t size) {
+    ThresholdLine line;
+    const analyses::CheckpointValue cases = j["cases"];
+    if (cases.size() != size)
+      cases.reject("has " + std::to_string(cases.size()) + " cases, the grid " +
+                   std::to_string(size) + " steepnesses per lambda/L");
+    for (std::size_t i = 0; i < size; ++i) {
+      const analyses::CheckpointValue a = cases[i];
+      if (a.size() != 13) a.reject("has " + std::to_string(a.size()) + " fields, not 13");
+      ThresholdCase c;
+      double* fields[] = {&c.lambda_over_l, &c.steepness,   &c.celerity,   &c.surge_force_amplitude,
+                          &c.fn_existence,  &c.fn_cr_exact, &c.bracket_lo, &c.bracket_hi,
+                          &c.n_cr,          &c.u_cr};
+      for (std::size_t k = 0; k < 10; ++k) *fields[k] = a[k].number();
+      c.fate_lo = a[10].text();
+      c.fate_hi = a[11].text();
+      c.evaluations = a[12].integer();
+      line.cases.push_back(std::move(c));
     }
-    return true;
+    line.failures = j["failures"].count();
+    line.first_failure = j["first_failure"].text();
+    return line;
   }
 
   int run_exact(const Invocation& invocation, const ship::Ship& ship,
@@ -362,14 +361,15 @@ class SurfRidingCommand : public Command {
     std::size_t resumed = 0;
     if (!checkpoint_.empty() && !single) {
       checkpoint = std::make_unique<analyses::Checkpoint>(
-          checkpoint_, checkpoint_identity(ship, lambdas, steepness));
-      for (const auto& [i, record] : checkpoint->completed()) {
-        if (i >= lines.size() || !line_from_json(record, steepness.size(), lines[i]))
-          throw cont::InputError(
-              "--checkpoint", checkpoint_,
-              "holds a record of task " + std::to_string(i) + " that does not fit this grid");
-        ++resumed;
-      }
+          checkpoint_, checkpoint_identity(ship, lambdas, steepness),
+          [&](std::size_t i, const analyses::CheckpointValue& record) {
+            if (i >= lines.size())
+              record.reject("task " + std::to_string(i) + " is beyond the " +
+                            std::to_string(lines.size()) + " lambda/L lines of the grid");
+            lines[i] = line_from_json(record, steepness.size());
+            ++resumed;
+          });
+      checkpoint->report(invocation.err, resumed, lines.size(), "lambda/L lines");
       meta["inputs"]["checkpoint"] = checkpoint_;
       meta["inputs"]["resumed_lines"] = resumed;
     }

@@ -47,11 +47,6 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? Checkpoint::number(*v) : nlohmann::json();
 }
 
-std::optional<double> optional_number(const nlohmann::json& j) {
-  if (j.is_null()) return std::nullopt;
-  return Checkpoint::number(j);
-}
-
 nlohmann::json case_to_json(const analyses::HeightCase& c) {
   nlohmann::json t = nlohmann::json::array(), roll = t, pitch = t, heave = t;
   for (const analyses::PassageSample& s : c.samples) {
@@ -78,24 +73,29 @@ nlohmann::json case_to_json(const analyses::HeightCase& c) {
           {"failure", c.failure}};
 }
 
-analyses::HeightCase case_from_json(const nlohmann::json& j) {
+// Every field is read by type (a wrong one is an InputError naming the line and the key).
+analyses::HeightCase case_from_json(const analyses::CheckpointValue& j) {
   analyses::HeightCase c;
-  c.height = Checkpoint::number(j.at("height"));
-  c.period = Checkpoint::number(j.at("period"));
-  c.lambda_over_l = Checkpoint::number(j.at("lambda_over_l"));
-  c.steepness = Checkpoint::number(j.at("steepness"));
-  for (std::size_t k = 0; k < j.at("t").size(); ++k)
-    c.samples.push_back({Checkpoint::number(j["t"][k]), Checkpoint::number(j.at("roll")[k]),
-                         Checkpoint::number(j.at("pitch")[k]),
-                         Checkpoint::number(j.at("heave")[k])});
-  c.outcome = j.at("outcome").get<std::string>();
-  c.periodicity = j.at("periodicity").get<int>();
-  c.distinct_rolls = j.at("distinct_rolls").get<int>();
-  c.tolerance = Checkpoint::number(j.at("tolerance"));
-  c.max_roll = Checkpoint::number(j.at("max_roll"));
-  c.capsize_time = optional_number(j.at("capsize_time"));
-  c.broaching_time = optional_number(j.at("broaching_time"));
-  c.failure = j.at("failure").get<std::string>();
+  c.height = j["height"].number();
+  c.period = j["period"].number();
+  c.lambda_over_l = j["lambda_over_l"].number();
+  c.steepness = j["steepness"].number();
+  const std::vector<double> t = j["t"].numbers(), roll = j["roll"].numbers(),
+                            pitch = j["pitch"].numbers(), heave = j["heave"].numbers();
+  for (const char* key : {"roll", "pitch", "heave"})
+    if (j[key].size() != t.size())
+      j[key].reject("has " + std::to_string(j[key].size()) + " samples, t has " +
+                    std::to_string(t.size()));
+  for (std::size_t k = 0; k < t.size(); ++k)
+    c.samples.push_back({t[k], roll[k], pitch[k], heave[k]});
+  c.outcome = j["outcome"].text();
+  c.periodicity = j["periodicity"].integer();
+  c.distinct_rolls = j["distinct_rolls"].integer();
+  c.tolerance = j["tolerance"].number();
+  c.max_roll = j["max_roll"].number();
+  c.capsize_time = j["capsize_time"].optional_number();
+  c.broaching_time = j["broaching_time"].optional_number();
+  c.failure = j["failure"].text();
   return c;
 }
 
@@ -247,17 +247,14 @@ class SweepCommand : public Command {
     std::map<std::size_t, analyses::HeightCase> completed;
     if (!checkpoint_.empty()) {
       checkpoint = std::make_unique<analyses::Checkpoint>(
-          checkpoint_, nlohmann::json{{"command", "sweep"}, {"inputs", inputs}});
-      for (const auto& [i, record] : checkpoint->completed()) {
-        if (i >= heights.size())
-          throw cont::InputError("--checkpoint", checkpoint_, "records a height beyond the grid");
-        try {
-          completed[i] = case_from_json(record);
-        } catch (const nlohmann::json::exception&) {
-          throw cont::InputError("--checkpoint", checkpoint_,
-                                 "task " + std::to_string(i) + " is not a sweep record");
-        }
-      }
+          checkpoint_, nlohmann::json{{"command", "sweep"}, {"inputs", inputs}},
+          [&](std::size_t i, const analyses::CheckpointValue& record) {
+            if (i >= heights.size())
+              record.reject("task " + std::to_string(i) + " is beyond the " +
+                            std::to_string(heights.size()) + " heights of the grid");
+            completed[i] = case_from_json(record);
+          });
+      checkpoint->report(invocation.err, completed.size(), heights.size(), "cases");
     }
     const auto finished = [&](std::size_t i, const analyses::HeightCase& c) {
       if (checkpoint) checkpoint->record(i, case_to_json(c));
@@ -322,6 +319,10 @@ class SweepCommand : public Command {
       nlohmann::json meta = analyses::run_metadata("sweep", invocation.arguments);
       meta["inputs"] = inputs;
       meta["results"] = results;
+      if (checkpoint) {
+        meta["checkpoint"] = checkpoint_;
+        meta["resumed"] = completed.size();
+      }
       nlohmann::json files = {"sweep.csv", "cases.csv", "metadata.json"};
       analyses::write_json(out->file("metadata.json"), meta);
       analyses::PlotRunner plots(invocation.err);

@@ -1,11 +1,18 @@
 // All-or-nothing output directories: nothing appears until commit(); a failure (exception before
-// commit) leaves no file and no staging directory; only capsize-written directories are replaced.
+// commit) leaves no file and no staging directory; only capsize-written directories are replaced;
+// the staging directories a killed run left behind are removed by the next run, those of live
+// runs kept.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "analyses/io/csv.hpp"
 #include "analyses/io/output_directory.hpp"
@@ -106,6 +113,49 @@ TEST_F(OutputDirectoryTest, MissingParentIsAnInputErrorNamingTheFlag) {
     EXPECT_NE(e.reason().find("does not exist"), std::string::npos);
   }
   EXPECT_EQ(entries(), 0u);
+}
+
+// What kill -9 leaves (a staging or swapped-out directory of a process that is gone) is removed
+// by the next run for the same target, with one line saying so; a directory of a live process
+// (this test's), one without a PID (older capsize) and one of another target are kept.
+TEST_F(OutputDirectoryTest, LeftoversOfDeadRunsAreRemovedThoseOfLiveRunsKept) {
+  const pid_t child = ::fork();  // a PID that is certainly gone once reaped
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);
+  const std::string dead = std::to_string(child), live = std::to_string(::getpid());
+  const std::vector<std::string> gone{".out.capsize-tmp-" + dead + "-a1B2c3",
+                                      ".out.capsize-old-" + dead + "-Zz9Yy8"};
+  const std::vector<std::string> kept{".out.capsize-tmp-" + live + "-a1B2c3",
+                                      ".out.capsize-tmp-q1W2e3",
+                                      ".other.capsize-tmp-" + dead + "-a1B2c3"};
+  for (const auto& names : {gone, kept})
+    for (const std::string& name : names) {
+      fs::create_directories(root_ / name);
+      std::ofstream(root_ / name / analyses::OutputDirectory::kMarkerFile)
+          << "written by capsize\n";
+      std::ofstream(root_ / name / "sweep.csv") << "height\n6\n";
+    }
+
+  std::ostringstream notices;
+  {
+    analyses::OutputDirectory out(root_ / "out", "--out", notices);
+    EXPECT_EQ(out.staging().filename().string().rfind(".out.capsize-tmp-" + live + "-", 0), 0u)
+        << out.staging();
+    out.commit();
+  }
+  for (const std::string& name : gone) EXPECT_FALSE(fs::exists(root_ / name)) << name;
+  for (const std::string& name : kept) EXPECT_TRUE(fs::exists(root_ / name / "sweep.csv")) << name;
+  EXPECT_TRUE(fs::exists(root_ / "out"));
+  const std::string text = notices.str();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_EQ(text.rfind("capsize: removed 2 leftover directories", 0), 0u) << text;
+  for (const std::string& name : gone) EXPECT_NE(text.find(name), std::string::npos) << text;
+
+  // Nothing left over: nothing said.
+  std::ostringstream quiet;
+  analyses::OutputDirectory again(root_ / "out", "--out", quiet);
+  EXPECT_EQ(quiet.str(), "");
 }
 
 TEST(Csv, NumbersRoundTripAndTextIsQuoted) {
