@@ -1,12 +1,13 @@
 // capsize risk: Monte Carlo over realisations of an irregular sea with Wilson intervals, the
 // per-run table and its agreement with the estimates, resuming from a checkpoint (and extending
-// the study), and bad input.
+// the study, and after kill -9), and bad input.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "interrupted_run.hpp"
 
 namespace {
 
@@ -67,6 +68,11 @@ TEST(CliRisk, EstimatesFromTheRunsAndResumesFromTheCheckpoint) {
   ASSERT_EQ(second.exit_code, 0) << second.err;
   const json meta2 = json::parse(cli_test::read_file(dir / "b" / "metadata.json"));
   EXPECT_EQ(meta2["results"]["resumed_runs"], 3);
+  EXPECT_EQ(meta2["resumed"], 3);
+  EXPECT_EQ(meta2["checkpoint"], checkpoint.string());
+  EXPECT_EQ(cli_test::line_with(second.err, "resumed"),
+            "capsize: resumed 3 of 4 runs from " + checkpoint.string())
+      << second.err;
   const auto rows2 = lines(cli_test::read_file(dir / "b" / "runs.csv"));
   ASSERT_EQ(rows2.size(), 5u);
   for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows2[i], rows[i]);
@@ -127,6 +133,50 @@ TEST(CliRisk, FixedYawIsPartOfTheStudy) {
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("--checkpoint"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(dir / "b"));
+}
+
+}  // namespace
+
+namespace {
+
+// After kill -9 cut the journal's last line short, the rerun drops it, redoes that realisation
+// and writes the same rows; a record of the wrong type ("max_roll":"x", which used to be read
+// as NaN) is exit 2 with one line naming the file, the line and the key, and nothing written.
+TEST(CliRisk, ResumesAfterKillAndRefusesARecordOfTheWrongType) {
+  cli_test::TempDir dir("risk-journal");
+  const fs::path checkpoint = dir / "risk.ckpt";
+  const auto first = cli_test::run(risk_args("2", dir / "a", checkpoint));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const json meta = json::parse(cli_test::read_file(dir / "a" / "metadata.json"));
+  EXPECT_EQ(meta["resumed"], 0);
+  const std::string journal = cli_test::read_file(checkpoint);
+
+  dir.write("risk.ckpt", cli_test::cut_last_line(journal));
+  const auto second = cli_test::run(risk_args("2", dir / "b", checkpoint));
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_NE(cli_test::line_with(second.err, "line 3 was cut short"), "") << second.err;
+  EXPECT_EQ(cli_test::line_with(second.err, "resumed"),
+            "capsize: resumed 1 of 2 runs from " + checkpoint.string())
+      << second.err;
+  EXPECT_EQ(json::parse(cli_test::read_file(dir / "b" / "metadata.json"))["resumed"], 1);
+  EXPECT_EQ(cli_test::read_file(dir / "b" / "runs.csv"),
+            cli_test::read_file(dir / "a" / "runs.csv"));
+  EXPECT_EQ(cli_test::read_file(checkpoint), journal);
+
+  std::string edited = journal;
+  const std::size_t at = edited.find("\"max_roll\":") + 11;  // in line 2, the first record
+  edited.replace(at, edited.find(',', at) - at, "\"x\"");
+  dir.write("risk.ckpt", edited);
+  const auto refused = cli_test::run(risk_args("2", dir / "c", checkpoint));
+  EXPECT_EQ(refused.exit_code, 2);
+  ASSERT_EQ(refused.err_lines().size(), 1u) << refused.err;
+  EXPECT_EQ(refused.err.rfind("capsize: error: " + checkpoint.string() +
+                                  ": line 2: record.max_roll: must be a number",
+                              0),
+            0u)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "c"));
+  EXPECT_EQ(cli_test::read_file(checkpoint), edited);
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
-// capsize sweep through the real program: bad flags exit 2 with one line naming the flag, and a
-// small run writes its CSV, JSON and summary.
+// capsize sweep through the real program: bad flags exit 2 with one line naming the flag, a
+// small run writes its CSV, JSON and summary, and a checkpoint resumes it (after kill -9 too).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "interrupted_run.hpp"
 
 namespace {
 
@@ -170,6 +174,85 @@ TEST(CliSweep, FixedYawIsInTheMetadataAndTheCheckpointIdentity) {
   ASSERT_EQ(refused.err_lines().size(), 1u) << refused.err;
   EXPECT_NE(refused.err.find("--checkpoint"), std::string::npos) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "free"));
+}
+
+}  // namespace
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// What kill -9 leaves, and a journal edited by hand. After the kill (the journal's last line cut
+// short, the dead run's staging directory next to --out) the rerun drops the cut line and
+// redoes its height, says it resumed 2 of 3, removes the dead run's directory but keeps a live
+// run's, and writes the same journal and cases; metadata.json has the count. A record of the
+// wrong type is exit 2 with one line naming the file, the line and the key, and nothing written.
+TEST(CliSweep, ResumesAfterKillAndRefusesARecordOfTheWrongType) {
+  cli_test::TempDir dir("sweep-journal");
+  const std::string file = (dir / "sweep.jsonl").string();
+  const auto args = [&](const std::string& out) {
+    return std::vector<std::string>{"sweep",         "kreuzer-wendt-ship-c",
+                                    "--model",       "4dof",
+                                    "--fn",          "0.2776",
+                                    "--heading-deg", "30",
+                                    "--heights",     "4:8:2",
+                                    "--period-law",  "4.6,0.7,1",
+                                    "--transient",   "100",
+                                    "--window",      "200",
+                                    "--checkpoint",  file,
+                                    "--out",         (dir / out).string()};
+  };
+  const auto first = cli_test::run(args("a"));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(cli_test::line_with(first.err, "resumed"), "") << first.err;
+  const std::string journal = cli_test::read_file(file);
+  ASSERT_EQ(std::count(journal.begin(), journal.end(), '\n'), 4) << journal;  // header, 3 heights
+
+  dir.write("sweep.jsonl", cli_test::cut_last_line(journal));
+  const fs::path dead =
+                     dir / (".b.capsize-tmp-" + std::to_string(cli_test::exited_pid()) + "-a1B2c3"),
+                 live = dir / (".b.capsize-tmp-" + std::to_string(::getpid()) + "-a1B2c3");
+  fs::create_directories(dead);
+  fs::create_directories(live);
+  const auto second = cli_test::run(args("b"));
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(cli_test::line_with(second.err, "cut short"),
+            "capsize: " + file +
+                ": line 4 was cut short by an interruption: dropped, its task is "
+                "redone")
+      << second.err;
+  EXPECT_EQ(cli_test::line_with(second.err, "resumed"),
+            "capsize: resumed 2 of 3 cases from " + file)
+      << second.err;
+  EXPECT_NE(cli_test::line_with(second.err, "leftover").find(dead.filename().string()),
+            std::string::npos)
+      << second.err;
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_EQ(cli_test::read_file(file), journal);  // the redone height recorded as before
+  for (const char* name : {"cases.csv", "sweep.csv"})
+    EXPECT_EQ(cli_test::read_file(dir / "b" / name), cli_test::read_file(dir / "a" / name)) << name;
+  const nlohmann::json meta =
+      nlohmann::json::parse(cli_test::read_file(dir / "b" / "metadata.json"));
+  EXPECT_EQ(meta["resumed"], 2);
+  EXPECT_EQ(meta["checkpoint"], file);
+  EXPECT_EQ(nlohmann::json::parse(cli_test::read_file(dir / "a" / "metadata.json"))["resumed"], 0);
+
+  // The case: "max_roll":"x" in a record used to be read as NaN.
+  std::string edited = journal;
+  const std::size_t line3 = edited.find('\n', edited.find('\n') + 1) + 1;
+  const std::size_t at = edited.find("\"max_roll\":", line3) + 11;
+  edited.replace(at, edited.find(',', at) - at, "\"x\"");
+  dir.write("sweep.jsonl", edited);
+  const auto refused = cli_test::run(args("c"));
+  EXPECT_EQ(refused.exit_code, 2);
+  ASSERT_EQ(refused.err_lines().size(), 1u) << refused.err;
+  EXPECT_EQ(refused.err.rfind(
+                "capsize: error: " + file + ": line 3: record.max_roll: must be a number", 0),
+            0u)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "c"));
+  EXPECT_EQ(cli_test::read_file(file), edited);
 }
 
 }  // namespace
