@@ -141,7 +141,15 @@ TEST(CliSurfRidingExact, CheckpointResumesAnInterruptedGridWithIdenticalResults)
     std::ofstream cut(file, std::ios::trunc);
     cut << lines[0] << '\n' << first.dump() << '\n' << lines[2].substr(0, lines[2].size() / 2);
   }
-  json resumed = run_json(grid);
+  const auto again = cli_test::run(grid);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  // It says so: the cut line dropped (its task redone), one of the three lines resumed.
+  EXPECT_EQ(again.err_lines(),
+            (std::vector<std::string>{"capsize: " + file +
+                                          ": line 3 was cut short by an interruption: dropped, "
+                                          "its task is redone",
+                                      "capsize: resumed 1 of 3 lambda/L lines from " + file}));
+  json resumed = json::parse(again.out);
   EXPECT_EQ(resumed["fn_cr_exact"][task][0], 0.125);
   resumed["fn_cr_exact"][task][0] = original;
   EXPECT_EQ(resumed, complete);  // the recomputed lines bit-identical
