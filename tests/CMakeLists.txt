@@ -31,4 +31,12 @@ if(NOT CAPSIZE_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
   set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900)
+
+  # The README's fast examples run and print the figures it shows (scripts/readme_examples;
+  # --slow runs the marked long ones). Release build only: the commands' code runs under the
+  # sanitizers in test_cli.
+  add_test(NAME readme_examples
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_examples
+                   --capsize $<TARGET_FILE:capsize>)
+  set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)
 endif()
