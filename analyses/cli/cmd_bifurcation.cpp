@@ -48,7 +48,8 @@ class BifurcationCommand : public Command {
     app.add_option("--from", from_, "Start value of the parameter")->required();
     app.add_option("--to", to_, "End value of the parameter")->required();
     app.add_option("--fn", fn_, "Nominal Froude number")->required();
-    app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp")->required();
+    app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp, in [0.2, 10]")
+        ->required();
     app.add_option("--heading-deg", heading_deg_, "Autopilot course [deg] (default 0)");
     app.add_option("--steepness", steepness_,
                    "Wave steepness H/lambda while the heading is continued");
@@ -61,7 +62,7 @@ class BifurcationCommand : public Command {
     analyses::Stopwatch clock;
     if (model_ != "4dof" && model_ != "6dof")
       throw cont::InputError("--model", model_, "expected 4dof or 6dof");
-    const double lambda_over_l = positive_number(lambda_over_l_, "--lambda-over-l");
+    const double lambda_over_l = lambda_over_l_flag(lambda_over_l_);
     const double fn = positive_number(fn_, "--fn");
     const double from = analyses::parse_number(from_, "--from");
     const double to = analyses::parse_number(to_, "--to");

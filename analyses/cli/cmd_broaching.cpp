@@ -41,6 +41,7 @@
 #include "cont/core/errors.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace capsize_cli {
 
@@ -53,8 +54,9 @@ class BroachingCommand : public Command {
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
     loading_.add_to(app);
-    app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp")->required();
-    app.add_option("--steepness", steepness_, "Wave steepness H/lambda")->required();
+    app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp, in [0.2, 10]")
+        ->required();
+    app.add_option("--steepness", steepness_, "Wave steepness H/lambda, in (0, 1/7)")->required();
     app.add_option("--heading-deg", heading_deg_, "Autopilot course chi_c [deg], + starboard")
         ->required();
     app.add_flag("--manifolds", manifolds_,
@@ -92,11 +94,8 @@ class BroachingCommand : public Command {
     if (arclength_)
       throw cont::InputError("--arclength", "", "needs a range of --steepness (A:B:D)");
     analyses::Stopwatch clock;
-    const double lambda_over_l = positive_number(lambda_over_l_, "--lambda-over-l");
-    const double steepness = analyses::parse_number(steepness_, "--steepness");
-    if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
-      throw cont::InputError("--steepness", steepness_,
-                             "must be in (0, 1/7) (1/7: the breaking limit of a regular wave)");
+    const double lambda_over_l = lambda_over_l_flag(lambda_over_l_);
+    const double steepness = steepness_flag(steepness_);
     const double heading_deg = analyses::parse_number(heading_deg_, "--heading-deg");
     if (!(std::abs(heading_deg) < 90.0))
       throw cont::InputError("--heading-deg", heading_deg_,
@@ -301,7 +300,7 @@ class BroachingCommand : public Command {
   int run_line(const Invocation& invocation) const {
     analyses::Stopwatch clock;
     if (manifolds_) throw cont::InputError("--manifolds", "", "only for one condition");
-    const double lambda_over_l = positive_number(lambda_over_l_, "--lambda-over-l");
+    const double lambda_over_l = lambda_over_l_flag(lambda_over_l_);
     const auto headings = analyses::parse_value_range(heading_deg_, "--heading-deg", 100000);
     const auto steepness = analyses::parse_value_range(steepness_, "--steepness", 100000);
     if (headings.size() > 1 && steepness.size() > 1)
@@ -314,7 +313,7 @@ class BroachingCommand : public Command {
         throw cont::InputError("--heading-deg", heading_deg_,
                                "must be within (-90, 90): surf-riding needs a following sea");
     for (double v : steepness.values)
-      if (!(v > 0.0 && v < 1.0 / 7.0))
+      if (!(v > 0.0 && v < ship::kBreakingSteepness))
         throw cont::InputError("--steepness", steepness_,
                                "must be in (0, 1/7) (1/7: the breaking limit of a regular wave)");
     std::unique_ptr<analyses::OutputDirectory> out;
@@ -427,10 +426,7 @@ class BroachingCommand : public Command {
     if (!(std::abs(heading_lo) < 90.0 && std::abs(heading_hi) < 90.0))
       throw cont::InputError("--heading-deg", heading_deg_,
                              "must be within (-90, 90): surf-riding needs a following sea");
-    const double steepness = analyses::parse_number(steepness_, "--steepness");
-    if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
-      throw cont::InputError("--steepness", steepness_,
-                             "must be in (0, 1/7) (1/7: the breaking limit of a regular wave)");
+    const double steepness = steepness_flag(steepness_);
     analyses::WorstCaseSettings settings;
     model_flags_.apply(steepness, settings.model);
     settings.course_min = heading_lo * kDeg;

@@ -46,25 +46,23 @@ class ChartCommand : public Command {
   void declare(CLI::App& app) override {
     app.add_option("SHIP", ship_, "Ship (built-in name or file)")->required();
     loading_.add_to(app);
-    app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp")->required();
-    app.add_option("--steepness", steepness_, "Wave steepness H/lambda")->required();
+    app.add_option("--lambda-over-l", lambda_over_l_, "Wavelength over L_bp, in [0.2, 10]")
+        ->required();
+    app.add_option("--steepness", steepness_, "Wave steepness H/lambda, in (0, 1/7)")->required();
     app.add_option("--heading-deg", heading_text_, "Autopilot courses A:B:D [deg], + starboard")
         ->required();
     app.add_option("--fn", fn_text_, "Nominal Froude numbers A:B:D")->required();
     app.add_option("--method", method_, "continuation (default), simulation or both");
     app.add_option("--t-end", t_end_, "Simulation: length of each run [s] (default 600)");
     model_flags_.add_to(app);
-    app.add_option("--threads", threads_, "Worker threads (0: all cores; default 1)");
+    app.add_option("--threads", threads_, "Worker threads, 0 to 1024 (0: all cores; default 1)");
     output_.declare(app);
   }
 
   int run(const Invocation& invocation) override {
     analyses::Stopwatch clock;
-    const double lambda_over_l = positive_number(lambda_over_l_, "--lambda-over-l");
-    const double steepness = analyses::parse_number(steepness_, "--steepness");
-    if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
-      throw cont::InputError("--steepness", steepness_,
-                             "must be in (0, 1/7) (1/7: the breaking limit of a regular wave)");
+    const double lambda_over_l = lambda_over_l_flag(lambda_over_l_);
+    const double steepness = steepness_flag(steepness_);
     const auto headings = analyses::parse_value_range(heading_text_, "--heading-deg", 10'000);
     for (double h : headings.values)
       if (!(std::abs(h) < 90.0))
@@ -75,8 +73,7 @@ class ChartCommand : public Command {
     if (!(fns.back() < 1.0))
       throw cont::InputError("--fn", fn_text_, "must be < 1 (a displacement ship's model)");
     analyses::ChartSettings settings;
-    settings.threads =
-        threads_.empty() ? 1 : analyses::parse_integer(threads_, "--threads", 0, 1024);
+    settings.threads = threads_flag(threads_, 1);
     const bool continuation = method_ == "continuation" || method_ == "both";
     const bool simulation = method_ == "simulation" || method_ == "both";
     if (!continuation && !simulation)

@@ -64,14 +64,7 @@ class ContinueCommand : public Command {
     const cont::VectorField& field = *instance.field;
     const cont::Parameters& parameters = field.parameters();
 
-    cont::Vec p = parameters.defaults();
-    for (const auto& assignment : sets_) {
-      const auto eq = assignment.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw cont::InputError("--set", assignment, "expected NAME=VALUE");
-      const int i = parameters.index(assignment.substr(0, eq), "--set");
-      p[i] = analyses::parse_number(assignment.substr(eq + 1), "--set");
-    }
+    cont::Vec p = parameters_with_sets(sets_, instance);
     const std::string name = parameter_.empty() ? instance.default_parameter : parameter_;
     const int free = parameters.index(name, "--param");
     const double from = analyses::parse_number(from_, "--from");
@@ -88,9 +81,9 @@ class ContinueCommand : public Command {
     arclength.parameter_min = std::min(from, to);
     arclength.parameter_max = std::max(from, to);
     arclength.direction = to > from ? +1 : -1;
-    if (!ds_.empty()) arclength.initial_step = positive(ds_, "--ds");
-    if (!ds_min_.empty()) arclength.min_step = positive(ds_min_, "--ds-min");
-    if (!ds_max_.empty()) arclength.max_step = positive(ds_max_, "--ds-max");
+    if (!ds_.empty()) arclength.initial_step = positive_number(ds_, "--ds");
+    if (!ds_min_.empty()) arclength.min_step = positive_number(ds_min_, "--ds-min");
+    if (!ds_max_.empty()) arclength.max_step = positive_number(ds_max_, "--ds-max");
     if (arclength.min_step > arclength.max_step)
       throw cont::InputError("--ds-min",
                              ds_min_.empty() ? number_text(arclength.min_step) : ds_min_,
@@ -221,7 +214,7 @@ class ContinueCommand : public Command {
     if (!ntst_.empty()) o.ntst = analyses::parse_integer(ntst_, "--ntst", 2, 100000);
     if (!ncol_.empty()) o.ncol = analyses::parse_integer(ncol_, "--ncol", 2, 7);
     if (!hopf_.empty()) o.hopf = analyses::parse_integer(hopf_, "--hopf", 1, 1000);
-    if (!max_period_.empty()) o.max_period = positive(max_period_, "--max-period");
+    if (!max_period_.empty()) o.max_period = positive_number(max_period_, "--max-period");
     return o;
   }
 
@@ -282,12 +275,6 @@ class ContinueCommand : public Command {
         line << "  |trivial - 1| = " << std::setprecision(2) << o.floquet.trivial_error;
       os << line.str() << '\n';
     }
-  }
-
-  static double positive(const std::string& text, const char* flag) {
-    const double v = analyses::parse_number(text, flag);
-    if (!(v > 0.0)) throw cont::InputError(flag, text, "must be > 0");
-    return v;
   }
 
   static std::string default_component(const cont::VectorField& field) {

@@ -62,15 +62,7 @@ class ManifoldCommand : public Command {
     const cont::Parameters& parameters = field.parameters();
     const int n = field.dim();
     const auto names = field.state_names();
-    cont::Vec p = parameters.defaults();
-    for (const auto& assignment : sets_) {
-      const auto eq = assignment.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw cont::InputError("--set", assignment, "expected NAME=VALUE");
-      const int i = parameters.index(assignment.substr(0, eq), "--set");
-      p[i] = analyses::parse_number(assignment.substr(eq + 1), "--set");
-      if (instance.check_parameter) instance.check_parameter(i, p[i]);
-    }
+    cont::Vec p = parameters_with_sets(sets_, instance);
     if (field.forcing_period(p))
       throw cont::InputError("MODEL", model_, "is periodically forced: it has no equilibria");
 
@@ -87,11 +79,11 @@ class ManifoldCommand : public Command {
     } else if (branch_ != "both") {
       throw cont::InputError("--branch", branch_, "expected both, plus or minus");
     }
-    settings.max_time = positive(max_time_, "--max-time");
+    settings.max_time = positive_number(max_time_, "--max-time");
     if (!max_arclength_.empty())
-      settings.max_arclength = positive(max_arclength_, "--max-arclength");
-    if (!spacing_.empty()) settings.output_spacing = positive(spacing_, "--spacing");
-    const double radius = positive(radius_, "--radius");
+      settings.max_arclength = positive_number(max_arclength_, "--max-arclength");
+    if (!spacing_.empty()) settings.output_spacing = positive_number(spacing_, "--spacing");
+    const double radius = positive_number(radius_, "--radius");
 
     const cont::Vec guess =
         x0_.empty() ? start_state(instance, field, p) : vector(x0_, "--x0", field);
@@ -188,13 +180,6 @@ class ManifoldCommand : public Command {
   }
 
  private:
-  static double positive(const std::string& text, const char* flag) {
-    const double v = analyses::parse_number(text, flag);
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw cont::InputError(flag, text, "must be finite and > 0");
-    return v;
-  }
-
   static cont::Vec vector(const std::string& text, const char* flag,
                           const cont::VectorField& field) {
     std::vector<double> values;

@@ -56,9 +56,11 @@ class RiskCommand : public Command {
     app.add_option("--runs", runs_, "Number of realisations N")->required();
     app.add_option("--seed0", seed0_, "Seed of the first realisation (default: --seed or 1)");
     app.add_option("--confidence", confidence_, "Confidence level of the intervals (0.95)");
-    app.add_option("--lambda-over-l", lambda_over_l_,
-                   "Wavelength of the wave-fixed frame over L (default: the peak wavelength)");
-    app.add_option("--steepness", steepness_, "A regular wave superposed, H/lambda (default 0)");
+    app.add_option(
+        "--lambda-over-l", lambda_over_l_,
+        "Wavelength of the wave-fixed frame over L, in [0.2, 10] (default: the peak wavelength)");
+    app.add_option("--steepness", steepness_,
+                   "A regular wave superposed, H/lambda in [0, 1/7) (default 0)");
     app.add_option("--phi-max-deg", phi_max_deg_, "Capsize roll angle [deg] (default 90)");
     app.add_option("--broaching-deg", broaching_deg_,
                    "Heading deviation of broaching with the rudder saturated [deg] (default 30)");
@@ -70,7 +72,8 @@ class RiskCommand : public Command {
                    "K_I [1/s] of a PID autopilot (default 0: the ship's PD autopilot)");
     app.add_flag("--fixed-yaw", fixed_yaw_,
                  "Yaw restrained: heading held at chi_c, rudder at 0 (no broaching)");
-    app.add_option("--threads", threads_, "Worker threads (0: one per hardware thread)");
+    app.add_option("--threads", threads_,
+                   "Worker threads, 0 to 1024 (0, the default: one per hardware thread)");
     app.add_option("--checkpoint", checkpoint_,
                    "Record finished realisations in FILE and resume from it");
     output_.declare(app);
@@ -79,12 +82,6 @@ class RiskCommand : public Command {
   int run(const Invocation& invocation) override;
 
  private:
-  static double positive(const std::string& text, const char* flag) {
-    const double v = analyses::parse_number(text, flag);
-    if (!(v > 0.0) || !std::isfinite(v)) throw cont::InputError(flag, text, "must be > 0");
-    return v;
-  }
-
   static nlohmann::json run_json(const analyses::RiskRun& r) {
     using analyses::Checkpoint;
     const auto optional = [](const std::optional<double>& v) {
@@ -150,13 +147,13 @@ int RiskCommand::run(const Invocation& invocation) {
 
   analyses::RiskSettings settings;
   settings.six_dof = kind == "6dof";
-  settings.fn = positive(fn_, "--fn");
+  settings.fn = positive_number(fn_, "--fn");
   if (!(settings.fn < 1.0)) throw cont::InputError("--fn", fn_, "must be < 1");
   const double heading_deg = analyses::parse_number(heading_deg_, "--heading-deg");
   if (!(std::abs(heading_deg) <= 180.0))
     throw cont::InputError("--heading-deg", heading_deg_, "must be in [-180, 180]");
   settings.course = heading_deg * kDeg;
-  const double exposure = positive(exposure_, "--exposure");
+  const double exposure = positive_number(exposure_, "--exposure");
   const int runs = analyses::parse_integer(runs_, "--runs", 1, 1'000'000);
   const std::uint64_t seed0 = seed0_.empty() ? wave.seed
                                              : static_cast<std::uint64_t>(analyses::parse_integer(
@@ -165,11 +162,8 @@ int RiskCommand::run(const Invocation& invocation) {
       confidence_.empty() ? 0.95 : analyses::parse_number(confidence_, "--confidence");
   if (!(confidence > 0.0 && confidence < 1.0))
     throw cont::InputError("--confidence", confidence_, "must lie in (0, 1)");
-  const int threads =
-      threads_.empty() ? 0 : analyses::parse_integer(threads_, "--threads", 0, 1024);
-  settings.steepness = steepness_.empty() ? 0.0 : analyses::parse_number(steepness_, "--steepness");
-  if (!(settings.steepness >= 0.0 && settings.steepness < 1.0 / 7.0))
-    throw cont::InputError("--steepness", steepness_, "must be in [0, 1/7)");
+  const int threads = threads_flag(threads_, 0);
+  settings.steepness = steepness_.empty() ? 0.0 : steepness_flag(steepness_, true);
   settings.sea = wave;
   settings.run.t_end = exposure;
   settings.run.dt = 0.5;
@@ -179,20 +173,20 @@ int RiskCommand::run(const Invocation& invocation) {
   settings.run.integrator.rtol = 1e-7;
   settings.run.integrator.atol = 1e-8;
   if (!phi_max_deg_.empty()) {
-    const double a = positive(phi_max_deg_, "--phi-max-deg");
+    const double a = positive_number(phi_max_deg_, "--phi-max-deg");
     if (!(a <= 180.0)) throw cont::InputError("--phi-max-deg", phi_max_deg_, "must be <= 180");
     settings.run.capsize_roll = a * kDeg;
   }
   if (!broaching_deg_.empty()) {
-    const double a = positive(broaching_deg_, "--broaching-deg");
+    const double a = positive_number(broaching_deg_, "--broaching-deg");
     if (!(a < 180.0)) throw cont::InputError("--broaching-deg", broaching_deg_, "must be < 180");
     settings.run.broaching_heading = a * kDeg;
   }
   if (!rtol_.empty()) {
-    settings.run.integrator.rtol = positive(rtol_, "--rtol");
+    settings.run.integrator.rtol = positive_number(rtol_, "--rtol");
     if (settings.run.integrator.rtol >= 1.0) throw cont::InputError("--rtol", rtol_, "must be < 1");
   }
-  if (!atol_.empty()) settings.run.integrator.atol = positive(atol_, "--atol");
+  if (!atol_.empty()) settings.run.integrator.atol = positive_number(atol_, "--atol");
 
   std::unique_ptr<analyses::OutputDirectory> out;
   if (output_.writes_files()) out = std::make_unique<analyses::OutputDirectory>(output_.out_dir);
@@ -203,9 +197,8 @@ int RiskCommand::run(const Invocation& invocation) {
   } catch (const cont::InputError& e) {
     throw cont::InputError("--fn", fn_, e.reason());
   }
-  settings.model.lambda_over_l = lambda_over_l_.empty()
-                                     ? sea_.peak_wavelength() / ship.length()
-                                     : positive(lambda_over_l_, "--lambda-over-l");
+  settings.model.lambda_over_l = lambda_over_l_.empty() ? sea_.peak_wavelength() / ship.length()
+                                                        : lambda_over_l_flag(lambda_over_l_);
   if (!roll_damping_.empty()) {
     std::vector<double> ab;
     std::stringstream in(roll_damping_);

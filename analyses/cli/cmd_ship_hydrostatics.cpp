@@ -20,6 +20,7 @@
 #include "ship/definition/ship_file.hpp"
 #include "ship/hydrostatics/intact_stability.hpp"
 #include "ship/hydrostatics/ship_hydrostatics.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace capsize_cli {
 
@@ -184,7 +185,7 @@ class ShipHydrostaticsCommand : public Command {
     if (has_l && !(lambda_over_l_ > 0.05 && lambda_over_l_ <= 20.0))
       throw cont::InputError("--lambda-over-l", number_text(lambda_over_l_),
                              "must lie in (0.05, 20]");
-    if (has_s && !(steepness_ > 0.0 && steepness_ < 1.0 / 7.0))
+    if (has_s && !(steepness_ > 0.0 && steepness_ < ship::kBreakingSteepness))
       throw cont::InputError("--steepness", number_text(steepness_),
                              "must lie in (0, 1/7): H/lambda of a wave that does not break");
     if (!(heel_max_deg_ > 0.0 && heel_max_deg_ <= 180.0))

@@ -63,8 +63,9 @@ class SimulateCommand : public Command {
     app.add_option("--fn", fn_, "4dof: nominal Froude number of the propeller rate");
     app.add_option("--heading-deg", heading_deg_,
                    "4dof: autopilot course chi_c [deg], + starboard");
-    app.add_option("--lambda-over-l", lambda_over_l_, "4dof: wavelength over L_bp");
-    app.add_option("--steepness", steepness_, "4dof: wave steepness H/lambda (0: calm water)");
+    app.add_option("--lambda-over-l", lambda_over_l_, "4dof: wavelength over L_bp, in [0.2, 10]");
+    app.add_option("--steepness", steepness_,
+                   "4dof: wave steepness H/lambda in [0, 1/7) (0: calm water)");
     app.add_option("--xi0", xi0_, "4dof: initial xi_G/lambda (default 0.5: G on a crest)");
     app.add_option("--phi-max-deg", phi_max_deg_, "4dof: capsize roll angle [deg] (default 90)");
     app.add_option("--roll-damping", roll_damping_,
@@ -144,16 +145,16 @@ class SimulateCommand : public Command {
       throw cont::InputError("--t-end", t_end_,
                              "must be later than the start time " + number_text(settings.t0));
     if (!dt_.empty()) {
-      settings.dt = positive(dt_, "--dt");
+      settings.dt = positive_number(dt_, "--dt");
       analyses::output_grid(settings.t0, settings.t_end, settings.dt);  // checks the count
     }
     cont::IntegratorSettings& integrator = settings.integrator;
     integrator.method = parse_method(method_);
     if (!rtol_.empty()) {
-      integrator.rtol = positive(rtol_, "--rtol");
+      integrator.rtol = positive_number(rtol_, "--rtol");
       if (integrator.rtol >= 1.0) throw cont::InputError("--rtol", rtol_, "must be < 1");
     }
-    if (!atol_.empty()) integrator.atol = positive(atol_, "--atol");
+    if (!atol_.empty()) integrator.atol = positive_number(atol_, "--atol");
     if (!max_steps_.empty())
       integrator.step_budget = analyses::parse_integer(max_steps_, "--max-steps", 1, 2'000'000'000);
 
@@ -226,12 +227,6 @@ class SimulateCommand : public Command {
 
  private:
   int run_four_dof(const Invocation& invocation) const;
-
-  static double positive(const std::string& text, const char* flag) {
-    const double v = analyses::parse_number(text, flag);
-    if (!(v > 0.0)) throw cont::InputError(flag, text, "must be > 0");
-    return v;
-  }
 
   static cont::IntegrationMethod parse_method(std::string text) {
     for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -348,7 +343,7 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     if (value->empty() && !(irregular && (value == &lambda_over_l_ || value == &steepness_)))
       throw cont::InputError(flag, "", "is required with --model 4dof");
 
-  const double fn = positive(fn_, "--fn");
+  const double fn = positive_number(fn_, "--fn");
   if (!(fn < 1.0))
     throw cont::InputError("--fn", fn_, "must be < 1 (a displacement ship's manoeuvring model)");
   const double heading_deg = analyses::parse_number(heading_deg_, "--heading-deg");
@@ -356,34 +351,30 @@ int SimulateCommand::run_four_dof(const Invocation& invocation) const {
     throw cont::InputError("--heading-deg", heading_deg_, "must be in [-180, 180]");
   const ship::Ship ship = ship::load_ship(model_, loading_.loading());
   const double lambda_over_l = lambda_over_l_.empty() ? sea_.peak_wavelength() / ship.length()
-                                                      : positive(lambda_over_l_, "--lambda-over-l");
-  const double steepness =
-      steepness_.empty() ? 0.0 : analyses::parse_number(steepness_, "--steepness");
-  if (!(steepness >= 0.0 && steepness < 1.0 / 7.0))
-    throw cont::InputError("--steepness", steepness_,
-                           "must be in [0, 1/7) (1/7: the breaking limit of a regular wave)");
+                                                      : lambda_over_l_flag(lambda_over_l_);
+  const double steepness = steepness_.empty() ? 0.0 : steepness_flag(steepness_, true);
 
   analyses::FourDofRunSettings settings;
-  if (!t_end_.empty()) settings.t_end = positive(t_end_, "--t-end");
-  if (!dt_.empty()) settings.dt = positive(dt_, "--dt");
+  if (!t_end_.empty()) settings.t_end = positive_number(t_end_, "--t-end");
+  if (!dt_.empty()) settings.dt = positive_number(dt_, "--dt");
   analyses::output_grid(0.0, settings.t_end, settings.dt);  // checks the count
   constexpr double deg = ship::kPi / 180.0;
   if (!phi_max_deg_.empty()) {
-    const double a = positive(phi_max_deg_, "--phi-max-deg");
+    const double a = positive_number(phi_max_deg_, "--phi-max-deg");
     if (!(a <= 180.0)) throw cont::InputError("--phi-max-deg", phi_max_deg_, "must be <= 180");
     settings.capsize_roll = a * deg;
   }
   if (!broaching_deg_.empty()) {
-    const double a = positive(broaching_deg_, "--broaching-deg");
+    const double a = positive_number(broaching_deg_, "--broaching-deg");
     if (!(a < 180.0)) throw cont::InputError("--broaching-deg", broaching_deg_, "must be < 180");
     settings.broaching_heading = a * deg;
   }
   cont::IntegratorSettings& integrator = settings.integrator;
   if (!rtol_.empty()) {
-    integrator.rtol = positive(rtol_, "--rtol");
+    integrator.rtol = positive_number(rtol_, "--rtol");
     if (integrator.rtol >= 1.0) throw cont::InputError("--rtol", rtol_, "must be < 1");
   }
-  if (!atol_.empty()) integrator.atol = positive(atol_, "--atol");
+  if (!atol_.empty()) integrator.atol = positive_number(atol_, "--atol");
   if (!max_steps_.empty())
     integrator.step_budget = analyses::parse_integer(max_steps_, "--max-steps", 1, 2'000'000'000);
   std::optional<double> xi0;

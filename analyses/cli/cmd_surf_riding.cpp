@@ -44,6 +44,7 @@
 #include "command.hpp"
 #include "common.hpp"
 #include "cont/core/errors.hpp"
+#include "cont/core/input_file.hpp"
 #include "ship/definition/ship_file.hpp"
 
 namespace capsize_cli {
@@ -78,7 +79,7 @@ class SurfRidingCommand : public Command {
     app.add_option("SHIP", ship_, "Built-in ship name or ship file (TOML)")->required();
     loading_.add_to(app);
     app.add_option("--lambda-over-l", lambda_text_,
-                   "Wavelength to ship length ratio: a number or first:last:step")
+                   "Wavelength to ship length ratio, in [0.2, 10]: a number or first:last:step")
         ->required();
     app.add_option("--steepness", steepness_text_,
                    "Wave steepness H/lambda (< 1/7): a number or first:last:step")
@@ -87,11 +88,9 @@ class SurfRidingCommand : public Command {
                    "melnikov (SGISC Level 2), exact (heteroclinic connection), both, simulation "
                    "(brute-force reference) or existence (fold)")
         ->default_val("melnikov");
-    app.add_option("--threads", threads_,
+    app.add_option("--threads", threads_text_,
                    "Worker threads for a grid of the exact and simulation methods, one "
-                   "lambda/L line each (0: one per hardware thread)")
-        ->default_val(0)
-        ->check(CLI::NonNegativeNumber);
+                   "lambda/L line each, 0 to 1024 (0, the default: one per hardware thread)");
     app.add_option("--checkpoint", checkpoint_,
                    "Grids of the exact and simulation methods: record each finished lambda/L "
                    "line in this JSON-lines file and, if it exists from an interrupted run of "
@@ -105,11 +104,26 @@ class SurfRidingCommand : public Command {
         method_ != "both" && method_ != "simulation")
       throw cont::InputError("--method", method_,
                              "unknown method; known: melnikov, exact, both, simulation, existence");
+    threads_ = threads_flag(threads_text_, 0);
     const auto lambdas = analyses::parse_value_range(lambda_text_, "--lambda-over-l");
     const auto steepness = analyses::parse_value_range(steepness_text_, "--steepness");
-    for (double r : lambdas.values) analyses::check_lambda_over_l(r, "--lambda-over-l");
-    for (double s : steepness.values)
-      analyses::check_steepness(s, "--steepness", steepness.size() > 1);
+    // The errors quote the flag's text as typed; of a range, also the value that is wrong.
+    const auto as_typed = [](const std::string& text, const analyses::ValueRange& range,
+                             const auto& check) {
+      for (double v : range.values) {
+        try {
+          check(v);
+        } catch (const cont::InputError& e) {
+          throw cont::InputError(
+              e.source(), text,
+              range.is_range ? "value " + e.key() + ": " + e.reason() : e.reason());
+        }
+      }
+    };
+    as_typed(lambda_text_, lambdas,
+             [](double r) { analyses::check_lambda_over_l(r, "--lambda-over-l"); });
+    as_typed(steepness_text_, steepness,
+             [&](double s) { analyses::check_steepness(s, "--steepness", steepness.size() > 1); });
     const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
 
     std::unique_ptr<analyses::OutputDirectory> out;
@@ -298,8 +312,8 @@ class SurfRidingCommand : public Command {
                                      const analyses::ValueRange& steepness) const {
     // The ship file's contents, not only its path: an edited file is another run.
     std::uint64_t fingerprint = 14695981039346656037ull;  // FNV-1a, 64 bit
-    if (std::ifstream in(ship.source(), std::ios::binary); in)
-      for (char ch; in.get(ch);)
+    if (std::filesystem::is_regular_file(ship.source()))  // not for a built-in ship
+      for (char ch : cont::read_input_file(ship.source(), ship.source(), "ship"))
         fingerprint = (fingerprint ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
     return {{"command", "surf-riding"},
             {"ship", ship.name()},
@@ -756,6 +770,7 @@ class SurfRidingCommand : public Command {
 
   LoadingFlags loading_;
   std::string ship_, lambda_text_, steepness_text_, method_ = "melnikov";
+  std::string threads_text_;
   int threads_ = 0;
   std::string checkpoint_;
   OutputOptions output_;

@@ -110,7 +110,8 @@ class SweepCommand : public Command {
         ->required();
     app.add_option("--period-law", period_law_,
                    "A,B,H0: wave period T = A + B (H - H0) s, deep-water wavelength");
-    app.add_option("--lambda-over-l", lambda_over_l_, "Fixed wavelength over L_bp instead");
+    app.add_option("--lambda-over-l", lambda_over_l_,
+                   "Fixed wavelength over L_bp instead, in [0.2, 10]");
     app.add_option("--heading-deg", heading_deg_, "Autopilot course chi_c [deg] (default 0)");
     app.add_option("--transient", transient_, "Time not sampled [s] (default 1500)");
     app.add_option("--window", window_, "Sampling window after it [s] (default 1000)");
@@ -119,7 +120,7 @@ class SweepCommand : public Command {
     app.add_option("--tolerance-deg", tolerance_deg_,
                    "Clustering tolerance of the roll samples [deg] (default 0.2)");
     app.add_option("--phi-max-deg", phi_max_deg_, "Capsize angle [deg] (default 90)");
-    app.add_option("--threads", threads_, "Worker threads (0: all cores; default 1)");
+    app.add_option("--threads", threads_, "Worker threads, 0 to 1024 (0: all cores; default 1)");
     app.add_option("--checkpoint", checkpoint_,
                    "Record each finished height in FILE; a rerun resumes from it");
     model_flags_.add_to(app);
@@ -159,9 +160,15 @@ class SweepCommand : public Command {
       law.period_offset = abh[0];
       law.period_slope = abh[1];
       law.reference_height = abh[2];
+      for (double h : heights.values)
+        if (!(law.period(h) > 0.0))
+          throw cont::InputError("--period-law", period_law_,
+                                 "gives the period T = " + number_text(law.period(h)) +
+                                     " s <= 0 at the height H = " + number_text(h) +
+                                     " m of --heights");
     } else {
       law.period_law = false;
-      law.lambda_over_l = positive_number(lambda_over_l_, "--lambda-over-l");
+      law.lambda_over_l = lambda_over_l_flag(lambda_over_l_);
     }
     const double heading_deg =
         heading_deg_.empty() ? 0.0 : analyses::parse_number(heading_deg_, "--heading-deg");
@@ -189,8 +196,7 @@ class SweepCommand : public Command {
       if (!(a <= 180.0)) throw cont::InputError("--phi-max-deg", phi_max_deg_, "must be <= 180");
       settings.run.capsize_roll = a * kDeg;
     }
-    settings.threads =
-        threads_.empty() ? 1 : analyses::parse_integer(threads_, "--threads", 0, 1024);
+    settings.threads = threads_flag(threads_, 1);
     const ship::Ship ship = ship::load_ship(ship_, loading_.loading());
     try {
       ship::propeller_rate_for_froude_number(ship, settings.fn);

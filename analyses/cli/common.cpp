@@ -6,8 +6,11 @@
 
 #include "analyses/io/csv.hpp"
 #include "analyses/io/value_range.hpp"
+#include "analyses/models/model_catalogue.hpp"
+#include "analyses/surf_riding/wave_checks.hpp"
 #include "cont/core/errors.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace capsize_cli {
 
@@ -32,7 +35,10 @@ void print_json(std::ostream& out, const nlohmann::json& json) {
 void OutputOptions::declare(CLI::App& app) {
   app.add_flag("--json", json, "Print the result as one JSON object on stdout");
   app.add_option("--out", out_dir,
-                 "Write CSV, JSON metadata and PNG into this directory (replaced atomically)");
+                 "Write CSV, JSON metadata and PNG into this directory (replaced atomically)")
+      ->check(CLI::Validator(
+          [](std::string& dir) { return dir.empty() ? std::string("must name a directory") : ""; },
+          "DIR"));
 }
 
 Progress::Progress(std::ostream& err, bool enabled, std::string label, std::size_t total)
@@ -55,9 +61,45 @@ std::string number_text(double v) {
 }
 
 double positive_number(const std::string& text, const char* flag) {
-  const double v = analyses::parse_number(text, flag);
-  if (!(v > 0.0) || !std::isfinite(v)) throw cont::InputError(flag, text, "must be finite and > 0");
-  return v;
+  return analyses::parse_number_in(text, flag, cont::Interval::positive());
+}
+
+double lambda_over_l_flag(const std::string& text) {
+  return analyses::parse_number_in(
+      text, "--lambda-over-l",
+      cont::Interval::closed(analyses::kMinLambdaOverL, analyses::kMaxLambdaOverL),
+      "wavelength over L_bp");
+}
+
+double steepness_flag(const std::string& text, bool calm_allowed) {
+  return analyses::parse_number_in(
+      text, "--steepness", cont::Interval{0.0, ship::kBreakingSteepness, !calm_allowed, true},
+      "wave steepness H/lambda; 1/7 = 0.1429 is the breaking limit of a regular wave");
+}
+
+int threads_flag(const std::string& text, int fallback) {
+  return text.empty() ? fallback : analyses::parse_integer(text, "--threads", 0, 1024);
+}
+
+Eigen::VectorXd parameters_with_sets(const std::vector<std::string>& sets,
+                                     const analyses::ModelInstance& instance) {
+  const cont::Parameters& parameters = instance.field->parameters();
+  cont::Vec p = parameters.defaults();
+  std::vector<std::string> given(static_cast<std::size_t>(p.size()));  // the assignment of each
+  for (const auto& assignment : sets) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw cont::InputError("--set", assignment, "expected NAME=VALUE");
+    const int i = parameters.index(assignment.substr(0, eq), "--set");
+    std::string& first = given[static_cast<std::size_t>(i)];
+    if (!first.empty())
+      throw cont::InputError("--set", assignment,
+                             assignment.substr(0, eq) + " is already set by --set " + first);
+    first = assignment;
+    p[i] = analyses::parse_number(assignment.substr(eq + 1), "--set");
+    if (instance.check_parameter) instance.check_parameter(i, p[i]);
+  }
+  return p;
 }
 
 void FourDofModelFlags::add_to(CLI::App& app) {
@@ -122,9 +164,7 @@ ship::WaveSpectrum SeaFlags::spectrum_model() const {
   }
   const auto positive = [](const std::string& text, const char* flag) {
     if (text.empty()) throw cont::InputError(flag, "", "is required with this --spectrum");
-    const double v = analyses::parse_number(text, flag);
-    if (!(v > 0.0) || !std::isfinite(v)) throw cont::InputError(flag, text, "must be > 0");
-    return v;
+    return positive_number(text, flag);
   };
   const auto unused = [](const std::string& text, const char* flag, const char* why) {
     if (!text.empty()) throw cont::InputError(flag, text, why);

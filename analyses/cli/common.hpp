@@ -7,12 +7,18 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "ship/definition/ship_file.hpp"
 #include "ship/waves/irregular_wave.hpp"
 
 namespace ship {
 struct FourDofOptions;
+}
+namespace analyses {
+struct ModelInstance;
 }
 
 namespace capsize_cli {
@@ -56,6 +62,23 @@ class Progress {
 
 /// A finite number > 0 given to `flag`; throws cont::InputError(flag, text, reason) otherwise.
 double positive_number(const std::string& text, const char* flag);
+
+/// The model's parameter defaults with each `--set NAME=VALUE` of `sets` applied and checked by
+/// the model; throws cont::InputError("--set", assignment, reason) for a malformed assignment, an
+/// unknown name, a value the model rejects or a name set twice.
+Eigen::VectorXd parameters_with_sets(const std::vector<std::string>& sets,
+                                     const analyses::ModelInstance& instance);
+
+/// --lambda-over-l: the wavelength over L_bp, in [0.2, 10] (surf_riding/wave_checks.hpp).
+double lambda_over_l_flag(const std::string& text);
+
+/// --steepness: a regular wave's H/lambda below the breaking limit 1/7 (ship/waves/breaking.hpp),
+/// in (0, 1/7), or [0, 1/7) with `calm_allowed` (0: calm water).
+double steepness_flag(const std::string& text, bool calm_allowed = false);
+
+/// The number of worker threads given to --threads, in [0, 1024] (0: one per hardware thread);
+/// `fallback` if not given.
+int threads_flag(const std::string& text, int fallback);
 
 /// "1.5" for 1.5: numbers as users typed them in messages (shortest round-trip form).
 std::string number_text(double v);

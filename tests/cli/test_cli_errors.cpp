@@ -178,6 +178,90 @@ INSTANTIATE_TEST_SUITE_P(
             {"failed"}}),
     [](const ::testing::TestParamInfo<BadInput>& param) { return param.param.name; });
 
+// Documented ranges of flags (README, "Ranges of inputs"): values that were once accepted, or
+// rejected with a wrong message, must give exit 2 and one line quoting the value as typed.
+std::vector<std::string> surf_lambda(const std::string& lambda_over_l) {
+  return surf({"--lambda-over-l", lambda_over_l, "--steepness", "0.05", "--out", "{OUT}"});
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Ranges, CliBadInput,
+    ::testing::Values(
+        // Once exit 0 with Fn_cr 4e-6 to 9.4, exit 3, and "wave: inf: must be > 0".
+        BadInput{"LambdaOverLThousandth",
+                 surf_lambda("0.001"),
+                 2,
+                 {"--lambda-over-l: 0.001: ", "[0.2, 10]"}},
+        BadInput{
+            "LambdaOverLTiny", surf_lambda("1e-10"), 2, {"--lambda-over-l: 1e-10: ", "[0.2, 10]"}},
+        BadInput{"LambdaOverLThousand", surf_lambda("1000"), 2, {"--lambda-over-l: 1000: "}},
+        BadInput{"LambdaOverLMillion", surf_lambda("1e6"), 2, {"--lambda-over-l: 1e6: "}},
+        BadInput{"LambdaOverLHuge", surf_lambda("1e308"), 2, {"--lambda-over-l: 1e308: "}},
+        BadInput{
+            "LambdaOverLOfSimulate",
+            {"simulate", "a2-purse-seiner", "--model", "4dof", "--fn", "0.3", "--heading-deg", "0",
+             "--lambda-over-l", "50", "--steepness", "0.05", "--t-end", "10", "--out", "{OUT}"},
+            2,
+            {"--lambda-over-l: 50: ", "[0.2, 10]"}},
+        BadInput{"SteepnessOfChartAtBreaking",
+                 {"chart", "a2-purse-seiner", "--lambda-over-l", "1.5", "--steepness", "0.15",
+                  "--heading-deg", "0:10:10", "--fn", "0.3:0.4:0.1", "--out", "{OUT}"},
+                 2,
+                 {"--steepness: 0.15: ", "(0, 0.142857)", "breaking"}},
+        // Once ignored: no files and exit 0.
+        BadInput{"OutEmpty",
+                 surf({"--lambda-over-l", "1.5", "--steepness", "0.05", "--out", ""}),
+                 2,
+                 {"--out", "must name a directory"}},
+        // Once "--out: : is required".
+        BadInput{"ChartWithoutOut",
+                 {"chart", "a2-purse-seiner", "--lambda-over-l", "1.5", "--steepness", "0.05",
+                  "--heading-deg", "0:10:10", "--fn", "0.3:0.4:0.1"},
+                 2,
+                 {"capsize: error: --out: is required"}},
+        // Once the range [0 - 1.79769e+308] of CLI11.
+        BadInput{"ThreadsNegative",
+                 surf({"--lambda-over-l", "1.5", "--steepness", "0.05", "--threads", "-1"}),
+                 2,
+                 {"--threads: -1: must be between 0 and 1024"}},
+        // Once taken silently, the last one winning.
+        BadInput{"SetTwice",
+                 {"continue", "lorenz", "--param", "beta", "--from", "1", "--to", "2", "--set",
+                  "rho=28", "--set", "rho=29", "--out", "{OUT}"},
+                 2,
+                 {"--set: rho=29: rho is already set by --set rho=28"}},
+        BadInput{"ManifoldSetTwice",
+                 {"manifold", "pendulum", "--set", "a=0.3", "--set", "a=0.2", "--out", "{OUT}"},
+                 2,
+                 {"--set: a=0.2: a is already set by --set a=0.3"}},
+        // Once "--period-law: 2.000000: gives a period <= 0".
+        BadInput{"PeriodLawNegativePeriod",
+                 {"sweep", "kreuzer-wendt-ship-c", "--model", "4dof", "--fn", "0.27", "--heights",
+                  "1:2:1", "--period-law", "4.6,-10,1", "--out", "{OUT}"},
+                 2,
+                 {"--period-law: 4.6,-10,1: ", "T = -5.4 s", "H = 2 m"}},
+        // Once "name: missing" (the directory read as an empty TOML file).
+        BadInput{"ShipIsADirectory",
+                 {"ship", "check", "/tmp"},
+                 2,
+                 {"capsize: error: /tmp: ship: not a regular file (a directory)"}},
+        // Once 2 GB read, then std::bad_alloc (exit 1); /dev/urandom hung.
+        BadInput{"ShipIsDevZero",
+                 {"surf-riding", "/dev/zero", "--lambda-over-l", "1.5", "--steepness", "0.05",
+                  "--out", "{OUT}"},
+                 2,
+                 {"/dev/zero: ship: not a regular file (a character device)"}},
+        BadInput{"ShipIsDevUrandom",
+                 {"ship", "check", "/dev/urandom"},
+                 2,
+                 {"/dev/urandom: ship: not a regular file (a character device)"}},
+        // Once "valid" with GM -95.8 m on the 3.07 m deep purse seiner.
+        BadInput{"KgFarAboveTheDeck",
+                 {"ship", "check", "a2-purse-seiner", "--kg", "99"},
+                 2,
+                 {"--kg: 99: must lie in (0, 4.605]", "builtin:a2-purse-seiner"}}),
+    [](const ::testing::TestParamInfo<BadInput>& param) { return param.param.name; });
+
 TEST(CliOutput, RefusesToReplaceAForeignDirectoryOrAFile) {
   cli_test::TempDir dir("foreign");
   std::filesystem::create_directories(dir / "thesis");

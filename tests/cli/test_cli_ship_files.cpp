@@ -3,6 +3,9 @@
 // reason, and leave nothing but the ship file in the directory.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -136,8 +139,73 @@ INSTANTIATE_TEST_SUITE_P(
         BadShip{"SectionsNotMonotone",
                 replace(kSections, "x = [-25.0, -12.5, 0.0, 12.5, 25.0]",
                         "x = [-25.0, 0.0, -12.5, 12.5, 25.0]"),
-                {"x"}}),
+                {"x"}},
+        // Fuzzed files once called valid: values outside the documented ranges, quoted as typed.
+        BadShip{"AbsurdKg",
+                replace(kValid, "draught = 2.5", "draught = 2.5\nkg = 1e308"),
+                {"particulars.kg", "must lie in (0, 6]", "got 1e+308"}},
+        BadShip{"DepthOfTwoToThe31",
+                replace(kValid, "depth = 4.0", "depth = 2147483648"),
+                {"particulars.depth", "must lie in [0.5, 50]", "got 2147483648"}},
+        BadShip{"LengthOf1e15",
+                replace(kValid, "length_bp = 50.0", "length_bp = 1e15"),
+                {"particulars.length_bp", "must lie in [1, 500]", "got 1e+15"}},
+        BadShip{"DenormalDraught",
+                replace(kValid, "draught = 2.5", "draught = 5e-324"),
+                {"particulars.draught", "got 5e-324"}},
+        // Once exit 1: "internal error: Pchip: nodes must increase strictly".
+        BadShip{"WigleyDenormalDraught",
+                replace(replace(kValid, "draught = 2.5", "draught = 5e-324"), "form = \"box\"",
+                        "form = \"wigley\""),
+                {"particulars.draught", "got 5e-324"}},
+        // Once a -0.42 m "free-surface correction": KM 4.58 m - GM 1.5 m is 0.42 m below KG.
+        BadShip{"KgAndGmDisagree",
+                replace(kValid, "draught = 2.5", "draught = 2.5\nkg = 3.5\ngm = 1.5"),
+                {"particulars.gm", "disagree"}},
+        // Once "valid", and Melnikov then ran for minutes.
+        BadShip{"ResistancePolynomialOfAThousandCoefficients",
+                replace(kValid, "polynomial = [0.0, 0.0, 2500.0, 0.0, 12.0]",
+                        [] {
+                          std::string p = "polynomial = [0.0, 0.0, 2500.0";
+                          for (int i = 0; i < 997; ++i) p += ", 0.0";
+                          return p + "]";
+                        }()),
+                {"resistance.polynomial", "at most 12 coefficients", "got 1000"}}),
     [](const ::testing::TestParamInfo<BadShip>& param) { return param.param.name; });
+
+// Input files that are not regular files are refused before a byte is read: a FIFO (once a
+// hang), a device (once 2 GB read, then std::bad_alloc), as the ship or as its offsets table.
+TEST(CliShipFile, FifosAndDevicesAreNotRead) {
+  cli_test::TempDir dir("fifo");
+  const auto fifo = dir / "ship.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string csv_fifo = (dir / "hull.csv").string();
+  ASSERT_EQ(::mkfifo(csv_fifo.c_str(), 0600), 0);
+  const std::string offsets =
+      replace(kValid, "form = \"box\"", "form = \"offsets\"\noffsets = \"/dev/zero\"");
+  const std::string file = dir.write("offsets.toml", offsets).string();
+  const std::string fifo_offsets =
+      dir.write("fifo-offsets.toml", replace(offsets, "/dev/zero", "hull.csv")).string();
+  const std::string out = (dir / "out").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {{"ship", "check", fifo.string()},
+            fifo.string() + ": ship: not a regular file (a FIFO)"},
+           {{"ship", "check", file}, "/dev/zero: offsets: not a regular file (a character device)"},
+           {{"surf-riding", fifo_offsets, "--lambda-over-l", "1.5", "--steepness", "0.05", "--out",
+             out},
+            csv_fifo + ": offsets: not a regular file (a FIFO)"}}) {
+    const auto r = cli_test::run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    const auto lines = r.err_lines();
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_EQ(lines[0], "capsize: error: " + c.says);
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
 
 TEST(CliShipFile, PropellerThatCannotReachTheRequestedSpeed) {
   // max_rate caps the propeller: continuing to a Froude number it cannot reach is bad input

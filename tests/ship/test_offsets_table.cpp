@@ -47,6 +47,15 @@ cont::InputError error_of(const std::string& text) {
   return cont::InputError("", "", "");
 }
 
+TEST(OffsetsTable, SizeIsBounded) {
+  // 2001 stations: the table resolves the hull no better, only integrates slower.
+  std::string text = "x, deck, 0.0, 1.0\n";
+  for (int i = 0; i <= 2000; ++i) text += std::to_string(-10.0 + 0.01 * i) + ", 2.0, 0.0, 1.0\n";
+  const cont::InputError e = error_of(text);
+  EXPECT_EQ(e.key(), "row 2002") << e.what();
+  EXPECT_NE(e.reason().find("at most 2000 stations, got 2001"), std::string::npos) << e.what();
+}
+
 TEST(OffsetsTable, ErrorsNameFileRowAndColumn) {
   struct Case {
     std::string text, key, reason_part;

@@ -243,7 +243,7 @@ TEST(ScatterTable, ParsesAndNormalises) {
   struct Case {
     std::string text, key;
   };
-  const std::vector<Case> bad = {
+  std::vector<Case> bad = {
       {"h, 5.5, 6.5\n0.5, 1, 2, 3\n", "row 2"},
       {"h, 5.5, 6.5\n0.5, 1, -2\n", "row 2, column 3"},
       {"h, 6.5, 5.5\n0.5, 1, 2\n", "row 1, column 3"},
@@ -251,6 +251,13 @@ TEST(ScatterTable, ParsesAndNormalises) {
       {"h, 5.5, 6.5\n0.5, x, 2\n", "row 2, column 2"},
       {"h, 5.5\n", "header"},
   };
+  // At most 100 x 100 classes: each cell is a sea state to analyse.
+  std::string wide = "h";
+  for (int j = 1; j <= 101; ++j) wide += ", " + std::to_string(j);
+  std::string tall = "h, 5.5\n";
+  for (int i = 1; i <= 101; ++i) tall += std::to_string(0.1 * i) + ", 1\n";
+  bad.push_back({wide + "\n0.5, 1\n", "row 1, column 102"});
+  bad.push_back({tall, "row 102"});
   for (const Case& c : bad) {
     try {
       ship::parse_scatter_table_csv(c.text, "sc.csv");

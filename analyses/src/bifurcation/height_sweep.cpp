@@ -5,11 +5,13 @@
 #include <limits>
 #include <memory>
 
+#include "analyses/io/csv.hpp"
 #include "analyses/parallel/parallel_for.hpp"
 #include "cont/core/errors.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/models/four_dof.hpp"
 #include "ship/models/six_dof.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace analyses {
 
@@ -19,15 +21,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void check_height(const ship::Ship& ship, double height, const HeightWaveLaw& law) {
   if (!(height > 0.0) || !std::isfinite(height))
-    throw cont::InputError("--heights", std::to_string(height), "wave heights must be > 0");
+    throw cont::InputError("--heights", format_number(height), "wave heights must be > 0");
   if (law.period_law && !(law.period(height) > 0.0))
-    throw cont::InputError("--period-law", std::to_string(height),
-                           "gives a period <= 0 at H = " + std::to_string(height) + " m");
+    throw cont::InputError("--period-law", format_number(height),
+                           "gives a period <= 0 at H = " + format_number(height) + " m");
   const double steepness = height / law.wavelength(height, ship.length());
-  if (!(steepness < 1.0 / 7.0))
+  if (!(steepness < ship::kBreakingSteepness))
     throw cont::InputError(
-        "--heights", std::to_string(height),
-        "gives H/lambda = " + std::to_string(steepness) + ", beyond the breaking limit 1/7");
+        "--heights", format_number(height),
+        "gives H/lambda = " + format_number(steepness) + ", beyond the breaking limit 1/7");
 }
 
 // The wave passages in [t_from, end]: xi_G/lambda crossing an integer, state linear between

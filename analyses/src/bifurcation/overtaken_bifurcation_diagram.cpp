@@ -8,6 +8,7 @@
 #include "cont/core/errors.hpp"
 #include "ship/models/four_dof.hpp"
 #include "ship/models/six_dof.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace analyses {
 
@@ -47,7 +48,7 @@ void check_range(int parameter, double from, double to) {
   if (!std::isfinite(from) || !std::isfinite(to) || from == to)
     throw cont::InputError(kSource, "range", "needs two different finite ends");
   const double lo = std::min(from, to), hi = std::max(from, to);
-  if (parameter == FourDof::kSteepness && !(lo > 0.0 && hi < 1.0 / 7.0))
+  if (parameter == FourDof::kSteepness && !(lo > 0.0 && hi < ship::kBreakingSteepness))
     throw cont::InputError(kSource, "steepness", "must lie in (0, 1/7)");
   if (parameter == FourDof::kCourse && !(std::abs(lo) < 0.5 * ship::kPi && hi < 0.5 * ship::kPi))
     throw cont::InputError(kSource, "course", "must lie within (-90, 90) deg");

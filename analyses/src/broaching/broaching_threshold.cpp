@@ -12,6 +12,7 @@
 #include "cont/core/errors.hpp"
 #include "cont/core/invariant_subspace.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace analyses {
 
@@ -26,7 +27,7 @@ constexpr double kCourseStep = 5.0 * ship::kPi / 180.0;  // of the continuation 
 void check_case(double course, double steepness) {
   if (!(std::abs(course) < 0.5 * ship::kPi))
     throw cont::InputError(kAlgorithm, "chi_c", "must be within (-90, 90) deg (following seas)");
-  if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
+  if (!(steepness > 0.0 && steepness < ship::kBreakingSteepness))
     throw cont::InputError(kAlgorithm, "steepness", "must be in (0, 1/7)");
 }
 

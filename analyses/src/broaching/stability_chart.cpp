@@ -10,6 +10,7 @@
 #include "cont/core/errors.hpp"
 #include "cont/equilibrium/equilibrium_continuation.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace analyses {
 
@@ -213,7 +214,7 @@ StabilityChart stability_chart(const FourDof& model, const std::vector<double>& 
     if (!(std::abs(c) < 0.5 * ship::kPi))
       throw cont::InputError(kSource, "chi_c", "must be within (-90, 90) deg (following seas)");
   if (!(froude_numbers.front() > 0.0)) throw cont::InputError(kSource, "fn", "must be > 0");
-  if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
+  if (!(steepness > 0.0 && steepness < ship::kBreakingSteepness))
     throw cont::InputError(kSource, "steepness", "must be in (0, 1/7)");
 
   if (settings.frozen && !settings.frozen->frozen_rudder())

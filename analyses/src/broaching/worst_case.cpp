@@ -9,6 +9,7 @@
 #include "cont/core/errors.hpp"
 #include "ship/definition/ship.hpp"
 #include "ship/models/four_dof.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace analyses {
 
@@ -96,7 +97,7 @@ WorstCase worst_broaching_condition(const ship::Ship& ship, double steepness,
     throw cont::InputError(kSource, "chi_c", "range must be ordered and within (-90, 90) deg");
   if (!(s.lambda_min > 0.0 && s.lambda_min <= s.lambda_max))
     throw cont::InputError(kSource, "lambda_over_l", "range must be ordered and > 0");
-  if (!(steepness > 0.0 && steepness < 1.0 / 7.0))
+  if (!(steepness > 0.0 && steepness < ship::kBreakingSteepness))
     throw cont::InputError(kSource, "steepness", "must be in (0, 1/7)");
   if (s.max_evaluations < 1)
     throw cont::InputError(kSource, "max_evaluations", "must be at least 1");

@@ -6,12 +6,14 @@
 #include <vector>
 
 #include "cont/core/errors.hpp"
+#include "cont/core/input_file.hpp"
 
 namespace analyses {
 
 namespace {
 
 constexpr const char* kFormat = "capsize checkpoint 1";
+constexpr std::uintmax_t kMaxJournalBytes = 64u << 20;
 
 }  // namespace
 
@@ -21,11 +23,8 @@ Checkpoint::Checkpoint(std::filesystem::path path, nlohmann::json identity, std:
   const std::string where = path_.string();
   std::string kept;  // the valid part of an existing file, rewritten below
   if (std::filesystem::exists(path_)) {
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) throw cont::InputError(flag_, where, "cannot be read");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    // A journal holds one short line per finished task: 64 MiB is some 200 000 of them.
+    const std::string text = cont::read_input_file(path_, flag_, where, kMaxJournalBytes);
     std::vector<std::string> lines;
     std::size_t start = 0;
     bool cut = false;  // the last line has no newline: interrupted while writing it

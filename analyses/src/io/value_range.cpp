@@ -29,6 +29,19 @@ double parse_number(std::string_view text, std::string_view flag) {
   return value;
 }
 
+double parse_number_in(std::string_view text, std::string_view flag, const cont::Interval& range,
+                       std::string_view what) {
+  const double v = parse_number(text, flag);
+  if (!range.contains(v)) {
+    const std::string bound = range.text();
+    const bool interval = bound.front() == '(' || bound.front() == '[';
+    throw cont::InputError(std::string(flag), std::string(text),
+                           std::string(interval ? "must lie in " : "must be ") + bound +
+                               (what.empty() ? "" : " (" + std::string(what) + ")"));
+  }
+  return v;
+}
+
 int parse_integer(std::string_view text, std::string_view flag, int min, int max) {
   const std::string_view s = trim(text);
   int value = 0;

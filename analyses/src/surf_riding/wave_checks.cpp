@@ -9,9 +9,11 @@
 namespace analyses {
 
 void check_lambda_over_l(double lambda_over_l, std::string_view source) {
-  if (!(std::isfinite(lambda_over_l) && lambda_over_l > 0.0))
+  if (!(lambda_over_l >= kMinLambdaOverL && lambda_over_l <= kMaxLambdaOverL))
     throw cont::InputError(std::string(source), format_number(lambda_over_l),
-                           "wavelength to ship length ratio lambda/L must be > 0");
+                           "wavelength to ship length ratio lambda/L must lie in [" +
+                               format_number(kMinLambdaOverL) + ", " +
+                               format_number(kMaxLambdaOverL) + "]");
 }
 
 void check_steepness(double steepness, std::string_view source, bool in_grid) {

@@ -3,7 +3,8 @@
 namespace cont {
 
 InputError::InputError(std::string source, std::string key, std::string reason)
-    : std::runtime_error(source + ": " + key + ": " + reason),
+    // An empty key (a required flag that is missing) is left out, not shown as ": :".
+    : std::runtime_error(source + ": " + (key.empty() ? "" : key + ": ") + reason),
       source_(std::move(source)),
       key_(std::move(key)),
       reason_(std::move(reason)) {}

@@ -79,18 +79,26 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
   const auto keys = manoeuvring_keys();
   if (const auto mt = root.table("manoeuvring", keys))
     for (const auto& k : keys)
-      if (auto v = mt->number(k)) {
+      // Prime-system derivatives of ships are of order 0.001 to 1.
+      if (auto v = mt->number_in(k, cont::Interval::closed(-10.0, 10.0),
+                                 "dimensionless derivative in the prime system")) {
         d.manoeuvring[k] = *v;
         rec.given("manoeuvring." + k, *v, "-");
       }
 
   // [added_mass] ----------------------------------------------------------------------------
   const auto am = root.table("added_mass", {"surge", "sway", "roll", "yaw"});
+  // At most 10 times the ship's mass (moment of inertia about the axis, with L_bp or B as the
+  // radius): the added mass of a slender hull is a fraction of its mass.
   const auto nonneg = [&](const char* key, const char* unit) -> std::optional<double> {
     if (!am) return std::nullopt;
-    auto v = am->number(key);
-    if (v && *v < 0.0)
-      am->fail(key, std::string("must not be negative [") + unit + "], got " + fmt(*v));
+    const std::string k = key;
+    const double radius = k == "yaw" ? L : k == "roll" ? B : 1.0;
+    auto v = am->number_in(key, cont::Interval::closed(0.0, 10.0 * m * radius * radius),
+                           std::string("[") + unit + "], at most 10 m" +
+                               (k == "yaw"    ? " L_bp^2"
+                                : k == "roll" ? " B^2"
+                                              : ""));
     if (v) rec.given(std::string("added_mass.") + key, *v, unit);
     return v;
   };
@@ -238,9 +246,8 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
                   "Nomoto 1982: 1.82; KVLCC2: 2.2); no published estimate");
   }
   if (ru && ru->has("x")) {
-    r.x = *ru->number("x");
-    if (std::abs(r.x) > 0.6 * L)
-      ru->fail("x", "must lie within 0.6 L_bp of midship, got " + fmt(r.x));
+    r.x = *ru->number_in("x", cont::Interval::closed(-0.6 * L, 0.6 * L),
+                         "centre of the rudder force from midship [m], within 0.6 L_bp");
     rec.given("rudder.x", r.x, "m");
   } else {
     r.x = -0.5 * L;
@@ -285,9 +292,8 @@ Dynamics read_dynamics(const TomlTable& root, const Particulars& p, double rho, 
     rec.estimated("autopilot.proportional_gain", 1.0, "-", "default (key absent): K_P = 1");
   }
   if (ap && ap->has("derivative_gain")) {
-    a.derivative_gain = *ap->number("derivative_gain");
-    if (a.derivative_gain < 0.0 || a.derivative_gain > 1000.0)
-      ap->fail("derivative_gain", "must lie in [0, 1000] (K_D [s]), got " + fmt(a.derivative_gain));
+    a.derivative_gain =
+        *ap->number_in("derivative_gain", cont::Interval::closed(0.0, 1000.0), "K_D [s]");
     rec.given("autopilot.derivative_gain", a.derivative_gain, "s");
   } else {
     a.derivative_gain = 0.0;

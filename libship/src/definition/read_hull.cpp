@@ -2,6 +2,7 @@
 // (libship/SHIP_FORMAT.md, section [hull]).
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "ship/hull/form_coefficients.hpp"
 #include "ship/hull/sectional_area_curve.hpp"
@@ -28,12 +29,27 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
            "missing; expected \"box\", \"wigley\", \"sections\", \"parametric\" or \"offsets\"");
   const double L = p.length_bp, B = p.breadth, T = p.draught();
   HullResult r;
+  // The geometry's own checks (nodes strictly increasing, ...) are internal: any input that
+  // reaches them is still this key's fault, not a program error.
+  const auto geometry_from = [&](const TomlTable& t, const char* key, const auto& build) {
+    try {
+      r.geometry = build();
+    } catch (const std::invalid_argument& e) {
+      t.fail(key,
+             std::string("the hull geometry cannot be built from these values (") + e.what() + ")");
+    } catch (const std::domain_error& e) {
+      t.fail(key,
+             std::string("the hull geometry cannot be built from these values (") + e.what() + ")");
+    }
+  };
   const auto stations = [&](int fallback, int minimum) {
     const auto n = h.integer("stations");
     if (n && *n < minimum)
       h.fail("stations",
              "must be at least " + std::to_string(minimum) + ", got " + std::to_string(*n));
-    if (n && *n > 100000) h.fail("stations", "must be at most 100000, got " + std::to_string(*n));
+    if (n && *n > kMaxStations)
+      h.fail("stations",
+             "must be at most " + std::to_string(kMaxStations) + ", got " + std::to_string(*n));
     if (n) rec.given("hull.stations", static_cast<double>(*n), "-");
     return n ? static_cast<int>(*n) : fallback;
   };
@@ -47,7 +63,9 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
   };
   // Lewis sections up to the deck through the calm-water sections (sections, parametric).
   const auto lewis_geometry = [&](const Hull& sections, const std::string& what) {
-    r.geometry = HullGeometry::lewis(sections, L, p.draught_aft, p.draught_fore, p.depth);
+    geometry_from(h, "form", [&] {
+      return HullGeometry::lewis(sections, L, p.draught_aft, p.draught_fore, p.depth);
+    });
     std::string note = "Lewis (1929) sections through B(x), d(x), S(x) of the " + what +
                        ", wall-sided from the waterline to the deck at the depth";
     if (r.geometry.adjusted_sections() > 0)
@@ -71,7 +89,7 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
     const int n = stations(kDefaultWigleyStations, 3);
     const int nw = bounded_integer("waterlines", kDefaultWigleyWaterlines, 2, 1000);
     r.hull = Hull::wigley(L, B, T, n);
-    r.geometry = HullGeometry::wigley(L, B, T, p.depth, n, nw);
+    geometry_from(h, "form", [&] { return HullGeometry::wigley(L, B, T, p.depth, n, nw); });
     rec.derived("hull.geometry", n, "-",
                 "Wigley offsets at " + std::to_string(n) + " stations x " + std::to_string(nw) +
                     " waterlines to the draught, wall-sided above it to the deck, PCHIP between");
@@ -91,6 +109,9 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
     }
     const std::size_t n = arrays[0].size();
     if (n < 2) h.fail("x", "needs at least 2 stations, got " + std::to_string(n));
+    if (n > static_cast<std::size_t>(kMaxStations))
+      h.fail("x",
+             "at most " + std::to_string(kMaxStations) + " stations, got " + std::to_string(n));
     for (int i = 1; i < 4; ++i)
       if (arrays[static_cast<std::size_t>(i)].size() != n)
         h.fail(names[i], "has " + std::to_string(arrays[static_cast<std::size_t>(i)].size()) +
@@ -139,9 +160,10 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
                 "form = \"parametric\" needs particulars.displacement or "
                 "particulars.block_coefficient");
     const double cb = volume / (L * B * T);
-    if (cb > 1.0)
-      root.fail("particulars.displacement",
-                "displacement gives C_b = " + fmt(cb) + " > 1 for L_bp x B x draught");
+    if (!kCoefficientRange.contains(cb))
+      root.fail(displacement ? "particulars.displacement" : "particulars.block_coefficient",
+                "gives C_b = " + fmt(cb) + " for L_bp x B x draught, outside " +
+                    kCoefficientRange.text());
     // C_M, C_WP: given, or estimated from C_b.
     r.midship_coefficient = midship_coefficient.value_or(kerlen_midship_coefficient(cb));
     r.waterplane_coefficient =
@@ -152,13 +174,20 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
     if (!waterplane_coefficient)
       rec.estimated("particulars.waterplane_coefficient", r.waterplane_coefficient, "-",
                     "Schneekluth: C_WP = (1 + 2 C_B)/3 (Schneekluth & Bertram 1998)");
+    // Kerlen's regression falls below zero for C_b < 0.25: no parametric hull there.
+    if (!kCoefficientRange.contains(r.midship_coefficient))
+      root.fail("particulars.midship_coefficient",
+                "missing; Kerlen's estimate gives C_M = " + fmt(r.midship_coefficient) +
+                    " for C_b = " + fmt(cb) + ", outside " + kCoefficientRange.text() +
+                    "; give it");
     const double cp = cb / r.midship_coefficient;
     if (cp >= 1.0)
       root.fail("particulars.midship_coefficient",
                 "C_P = C_b / C_M = " + fmt(cp) +
                     " >= 1: the midship coefficient is too small for C_b = " + fmt(cb));
     double lcb;
-    if (auto given = h.number("lcb")) {
+    if (auto given = h.number_in("lcb", cont::Interval{-0.5 * L, 0.5 * L, true, true},
+                                 "longitudinal centre of buoyancy from midship [m]")) {
       lcb = *given;
       rec.given("hull.lcb", lcb, "m");
     } else if (p.lcg) {
@@ -209,7 +238,7 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
                              "stations reach beyond 0.6 L_bp from midship (x is measured from "
                              "midship, + forward; L_bp = " +
                                  fmt(L) + " m)");
-    r.geometry = HullGeometry::from_offsets(t, sub);
+    geometry_from(h, "offsets", [&] { return HullGeometry::from_offsets(t, sub); });
     r.hull = r.geometry.calm_water_sections(L, p.draught_aft, p.draught_fore, HullForm::Offsets);
     {  // the volume and LCB of the 3-D hull, more accurate than the station trapezoids
       const HullIntegrator integrator(r.geometry, rho);

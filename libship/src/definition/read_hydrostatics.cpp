@@ -12,7 +12,7 @@
 namespace ship::detail {
 
 void derive_hydrostatics(const TomlTable& pt, const Particulars& p, const HullGeometry& geometry,
-                         double rho, Record& rec, double& lcg, double& kg) {
+                         double rho, bool km_estimated, Record& rec, double& lcg, double& kg) {
   const HullIntegrator integrator(geometry, rho);
   const UprightHydrostatics u =
       upright_hydrostatics(integrator, p.length_bp, p.draught_aft, p.draught_fore);
@@ -66,12 +66,26 @@ void derive_hydrostatics(const TomlTable& pt, const Particulars& p, const HullGe
     rec.derived("hydrostatics.kg_fluid", kg, "m",
                 "hydrostatics.km_floating - particulars.gm: the height of G that gives the "
                 "floating hull the given GM (includes any free-surface correction); used for GZ");
+    // With both given, the fluid KG (from GM) lies above the solid KG by the free-surface
+    // correction, which cannot be negative; a little below is the error of interpolated offsets,
+    // more is a KG and a GM that do not belong together. An estimated hull's KM is no judge (the
+    // purse seiner's Lewis sections give KM 3.16 m against the published 4.36 m).
+    if (p.kg && !km_estimated && kg - *p.kg < -kConsistencyTolerance * km)
+      pt.fail("gm",
+              "GM = " + cont::shortest_text(*p.gm) + " m and KG = " + cont::shortest_text(*p.kg) +
+                  " m disagree: KM - GM = " + fmt(kg) + " m lies " + fmt(*p.kg - kg) +
+                  " m below KG, more than " + percent(kConsistencyTolerance) + " of KM (" +
+                  fmt(km) + " m); a free-surface correction cannot be negative; give one of them");
     if (p.kg)
       rec.derived("hydrostatics.kg_difference", kg - *p.kg, "m",
                   "hydrostatics.kg_fluid - particulars.kg: a free-surface correction, or the "
                   "error of the hull's KM where the hull is estimated");
   } else if (p.kg) {
     kg = *p.kg;
+    // The same range as a given GM (SHIP_FORMAT.md): a KG far above KM is no loading of a ship.
+    if (!(km - kg >= -0.5 * p.breadth))
+      pt.fail("kg", "KG = " + cont::shortest_text(kg) + " m gives GM = KM - KG = " + fmt(km - kg) +
+                        " m, below -B/2 = " + fmt(-0.5 * p.breadth) + " m");
     rec.derived("hydrostatics.gm", km - kg, "m", "hydrostatics.km_floating - particulars.kg");
   } else {
     kg = std::numeric_limits<double>::quiet_NaN();

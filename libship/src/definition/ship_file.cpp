@@ -6,12 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <sstream>
 
 #include "cont/core/errors.hpp"
+#include "cont/core/input_file.hpp"
 #include "ship/detail/builtin_ships.hpp"
 #include "ship/forces/holtrop_mennen.hpp"
 #include "ship/hull/form_coefficients.hpp"
@@ -53,8 +54,30 @@ void apply_loading_override(toml::table& root, const LoadingOverride& loading) {
 
 }  // namespace
 
+namespace {
+Ship parse_ship_file(std::string_view toml_text, std::string_view source_view,
+                     const LoadingOverride& loading);
+}  // namespace
+
 Ship parse_ship(std::string_view toml_text, std::string_view source_view,
                 const LoadingOverride& loading) {
+  try {
+    return parse_ship_file(toml_text, source_view, loading);
+  } catch (const cont::InputError& e) {
+    // --kg / --gm replace the file's value: an error about it names the flag, not the file.
+    const bool kg = loading.kg && e.key() == "particulars.kg";
+    const bool gm = loading.gm && e.key() == "particulars.gm";
+    if (kg || gm)
+      throw cont::InputError(kg ? "--kg" : "--gm",
+                             cont::shortest_text(kg ? *loading.kg : *loading.gm),
+                             e.reason() + " (" + std::string(source_view) + ")");
+    throw;
+  }
+}
+
+namespace {
+Ship parse_ship_file(std::string_view toml_text, std::string_view source_view,
+                     const LoadingOverride& loading) {
   const std::string source(source_view);
   toml::table root_table;
   try {
@@ -119,14 +142,17 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
     root.fail("particulars",
               "missing; expected a table [particulars] (length_bp, breadth, depth, draught, ...)");
   Particulars& p = data.particulars;
-  p.length_bp = positive(*pt, "length_bp", "length between perpendiculars [m]");
+  p.length_bp = required_in(*pt, "length_bp", cont::Interval::closed(1.0, kMaxLength),
+                            "length between perpendiculars [m]");
   rec.given("particulars.length_bp", p.length_bp, "m");
-  p.breadth = positive(*pt, "breadth", "moulded breadth [m]");
-  if (p.breadth >= p.length_bp)
-    pt->fail("breadth",
-             "must be smaller than length_bp = " + fmt(p.length_bp) + " m, got " + fmt(p.breadth));
+  p.breadth =
+      required_in(*pt, "breadth", cont::Interval::half_open(0.02 * p.length_bp, p.length_bp),
+                  "moulded breadth [m], from 0.02 L_bp to below L_bp");
   rec.given("particulars.breadth", p.breadth, "m");
-  p.depth = positive(*pt, "depth", "moulded depth [m]");
+  p.depth = required_in(*pt, "depth", cont::Interval::closed(0.01 * p.length_bp, p.length_bp),
+                        "moulded depth [m], from 0.01 L_bp to L_bp");
+  // Below a hundredth of the depth the sections degenerate (and the TOML may say 5e-324).
+  const cont::Interval draught_range{0.01 * p.depth, std::numeric_limits<double>::infinity()};
   rec.given("particulars.depth", p.depth, "m");
   const bool has_mean = pt->has("draught");
   const bool has_fore = pt->has("draught_fore"), has_aft = pt->has("draught_aft");
@@ -134,11 +160,14 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
     pt->fail("draught",
              "give either draught (even keel) or draught_fore and draught_aft, not both");
   if (has_mean) {
-    p.draught_fore = p.draught_aft = positive(*pt, "draught", "mean draught [m]");
+    p.draught_fore = p.draught_aft =
+        required_in(*pt, "draught", draught_range, "mean draught [m], at least 0.01 depth");
     rec.given("particulars.draught", p.draught_fore, "m");
   } else if (has_fore || has_aft) {
-    p.draught_fore = positive(*pt, "draught_fore", "draught at the forward perpendicular [m]");
-    p.draught_aft = positive(*pt, "draught_aft", "draught at the aft perpendicular [m]");
+    p.draught_fore = required_in(*pt, "draught_fore", draught_range,
+                                 "draught at the forward perpendicular [m], at least 0.01 depth");
+    p.draught_aft = required_in(*pt, "draught_aft", draught_range,
+                                "draught at the aft perpendicular [m], at least 0.01 depth");
     rec.given("particulars.draught_fore", p.draught_fore, "m");
     rec.given("particulars.draught_aft", p.draught_aft, "m");
   } else {
@@ -151,20 +180,26 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
       pt->fail(key, "draught " + fmt(value) + " m exceeds the depth " + fmt(p.depth) + " m");
   if (!has_mean)
     rec.derived("particulars.draught", p.draught(), "m", "(draught_fore + draught_aft)/2");
-  const auto displacement = optional_positive(*pt, "displacement", "mass displacement [kg]");
+  const auto displacement = optional_in(*pt, "displacement", cont::Interval::positive(kMaxMass),
+                                        "mass displacement [kg]");
   const auto block =
-      optional_in(*pt, "block_coefficient", 0.0, 1.0, true, false, "block coefficient C_b");
+      optional_in(*pt, "block_coefficient", kCoefficientRange, "block coefficient C_b");
   p.lcg = pt->number("lcg");
   if (p.lcg && std::abs(*p.lcg) >= 0.5 * p.length_bp)
     pt->fail("lcg", "must lie within the ship, |lcg| < L_bp/2 = " + fmt(0.5 * p.length_bp) +
                         " m (from midship, + forward), got " + fmt(*p.lcg));
-  p.kg = optional_positive(*pt, "kg", "height of G above the keel [m]");
-  p.gm = pt->number("gm");
-  p.roll_period = optional_positive(*pt, "roll_period", "natural roll period [s]");
+  // G at most half a depth above the deck (a purse seiner's KG is 1.09 D), GM within the
+  // breadth: beyond them no loading of a ship is meant.
+  p.kg = optional_in(*pt, "kg", cont::Interval::positive(1.5 * p.depth),
+                     "height of G above the keel [m], at most 1.5 depth");
+  p.gm = optional_in(*pt, "gm", cont::Interval::closed(-0.5 * p.breadth, p.breadth),
+                     "metacentric height [m], from -B/2 to B");
+  p.roll_period = optional_in(*pt, "roll_period", cont::Interval::closed(0.3, 100.0),
+                              "natural roll period [s]");
   const auto cm_given =
-      optional_in(*pt, "midship_coefficient", 0.0, 1.0, true, false, "midship coefficient C_M");
-  const auto cwp_given = optional_in(*pt, "waterplane_coefficient", 0.0, 1.0, true, false,
-                                     "waterplane coefficient C_WP");
+      optional_in(*pt, "midship_coefficient", kCoefficientRange, "midship coefficient C_M");
+  const auto cwp_given =
+      optional_in(*pt, "waterplane_coefficient", kCoefficientRange, "waterplane coefficient C_WP");
   if (displacement) rec.given("particulars.displacement", *displacement, "kg");
   if (block) rec.given("particulars.block_coefficient", *block, "-");
   if (p.lcg) rec.given("particulars.lcg", *p.lcg, "m");
@@ -231,7 +266,9 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
   const double cm = cm_given.value_or(hr.midship_coefficient);
   const double cwp = cwp_given.value_or(hr.waterplane_coefficient);
   rec.derived("particulars.prismatic_coefficient", p.block_coefficient / cm, "-", "C_b / C_M");
-  derive_hydrostatics(*pt, p, data.geometry, rho, rec, data.lcg, data.kg);
+  derive_hydrostatics(*pt, p, data.geometry, rho,
+                      form == HullForm::Sections || form == HullForm::Parametric, rec, data.lcg,
+                      data.kg);
 
   // [resistance] --------------------------------------------------------------------------
   auto rt = root.table(
@@ -274,17 +311,19 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
       hm.length = *v;
       rec.given("resistance.waterline_length", *v, "m");
     }
-    const auto nonneg = [&](const char* key, double& target, const char* unit) {
-      if (auto v = rt->number(key)) {
-        if (*v < 0.0) rt->fail(key, "must not be negative, got " + fmt(*v));
+    const auto nonneg = [&](const char* key, double& target, const char* unit, double hi,
+                            const char* what) {
+      if (auto v = rt->number_in(key, cont::Interval::closed(0.0, hi), what)) {
         target = *v;
         rec.given(std::string("resistance.") + key, *v, unit);
       }
     };
-    nonneg("appendage_area", hm.appendage_area, "m^2");
-    nonneg("transom_area", hm.transom_area, "m^2");
-    nonneg("bulb_area", hm.bulb_area, "m^2");
-    nonneg("bulb_centre_height", hm.bulb_centre_height, "m");
+    nonneg("appendage_area", hm.appendage_area, "m^2", L * B,
+           "wetted area of the appendages [m^2], at most L_bp B");
+    nonneg("transom_area", hm.transom_area, "m^2", B * T, "immersed transom area [m^2]");
+    nonneg("bulb_area", hm.bulb_area, "m^2", B * T, "transverse bulb area [m^2]");
+    nonneg("bulb_centre_height", hm.bulb_centre_height, "m", p.depth,
+           "height of the bulb's centre above the keel [m]");
     if (hm.transom_area >= B * T * cm)
       rt->fail("transom_area",
                "must be smaller than the midship section area " + fmt(B * T * cm) + " m^2");
@@ -310,7 +349,9 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
       hm.stern_shape = *v;
       rec.given("resistance.stern_shape", *v, "-");
     }
-    if (auto v = optional_positive(*rt, "wetted_surface", "wetted surface of the hull [m^2]")) {
+    if (auto v = optional_in(*rt, "wetted_surface",
+                             cont::Interval::positive(2.0 * L * (B + 2.0 * p.depth)),
+                             "wetted surface of the hull [m^2], at most 2 L_bp (B + 2 depth)")) {
       hm.wetted_surface = *v;
       rec.given("resistance.wetted_surface", *v, "m^2");
     }
@@ -341,12 +382,18 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
     if (poly->empty())
       rt->fail("polynomial",
                "expected at least one coefficient [r0, r1, ...] (R(u) = sum r_i u^i, N)");
+    if (poly->size() > kMaxPolynomialCoefficients)
+      rt->fail("polynomial", "at most " + std::to_string(kMaxPolynomialCoefficients) +
+                                 " coefficients (degree " +
+                                 std::to_string(kMaxPolynomialCoefficients - 1) + "), got " +
+                                 std::to_string(poly->size()));
     data.resistance = Resistance(*poly);
     for (int i = 1; i <= 200; ++i) {
       const double u = sqrt_gl * i / 200.0;
-      if (!(data.resistance(u) > 0.0))
-        rt->fail("polynomial", "R(u) must be positive for 0 < u <= sqrt(g L_bp) (Fn <= 1); R(" +
-                                   fmt(u) + " m/s) = " + fmt(data.resistance(u)) + " N");
+      if (!(data.resistance(u) > 0.0) || !std::isfinite(data.resistance(u)))
+        rt->fail("polynomial",
+                 "R(u) must be positive and finite for 0 < u <= sqrt(g L_bp) (Fn <= 1); R(" +
+                     fmt(u) + " m/s) = " + fmt(data.resistance(u)) + " N");
     }
     for (std::size_t i = 0; i < poly->size(); ++i)
       rec.given("resistance.polynomial[" + std::to_string(i) + "]", (*poly)[i], polynomial_unit(i));
@@ -400,7 +447,8 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
     root.fail("propeller",
               "missing; expected a table [propeller] (diameter, kt, thrust_deduction, "
               "wake_fraction, count)");
-  const double diameter = positive(*pr, "diameter", "propeller diameter [m]");
+  const double diameter =
+      required_in(*pr, "diameter", cont::Interval::positive(), "propeller diameter [m]");
   if (diameter > p.depth)
     pr->fail("diameter",
              "propeller diameter " + fmt(diameter) + " m exceeds the depth " + fmt(p.depth) + " m");
@@ -422,6 +470,11 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
       pr->fail("kt", "expected 3 coefficients [k0, k1, k2] of K_T(J) = k0 + k1 J + k2 J^2, got " +
                          std::to_string(k->size()));
     kt = {(*k)[0], (*k)[1], (*k)[2]};
+    // Open-water thrust coefficients of real propellers: k0 ~ 0.2-0.6, |k1|, |k2| < 1.
+    for (double c : kt)
+      if (!(std::abs(c) <= 2.0))
+        pr->fail("kt", "coefficients must lie in [-2, 2] (K_T of a propeller), got " +
+                           cont::shortest_text(c));
     for (int i = 0; i < 3; ++i)
       rec.given("propeller.kt[" + std::to_string(i) + "]", kt[static_cast<std::size_t>(i)], "-");
   } else if (b_series) {
@@ -502,7 +555,8 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
                   "Holtrop (1984) single-screw regression with C_V at Fn = " + fmt(fn_ref) +
                       " (C_V = " + fmt(cv, 4) + ")");
   }
-  const auto max_rate = optional_positive(*pr, "max_rate", "highest propeller rate [1/s]");
+  const auto max_rate =
+      optional_in(*pr, "max_rate", cont::Interval::positive(100.0), "highest propeller rate [1/s]");
   if (max_rate) rec.given("propeller.max_rate", *max_rate, "1/s");
   data.propeller = Propeller(diameter, kt, t_p, w_p, count, max_rate);
   const ThrustPolynomial tp = data.propeller.thrust_polynomial(rho);
@@ -522,8 +576,17 @@ Ship parse_ship(std::string_view toml_text, std::string_view source_view,
 
   rec.check_notes_used(source);
   data.coefficients = rec.take();
+  // Every number shown is finite: an infinity or NaN here means the given values, each within
+  // its range, combine into a ship the methods cannot describe.
+  for (const Coefficient& c : data.coefficients)
+    if (!std::isfinite(c.value))
+      throw cont::InputError(source, c.key,
+                             "comes out " + cont::shortest_text(c.value) + " (" +
+                                 to_string(c.provenance) + ": " + c.method +
+                                 "); the given values do not make a ship this method describes");
   return Ship(std::move(data));
 }
+}  // namespace
 
 std::vector<std::string> builtin_ship_names() {
   std::vector<std::string> names;
@@ -542,17 +605,15 @@ Ship load_ship(std::string_view name_or_path, const LoadingOverride& loading) {
   if (auto text = builtin_ship_text(name_or_path))
     return parse_ship(*text, "builtin:" + std::string(name_or_path), loading);
   const std::string path(name_or_path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
     std::string known;
     for (const auto& n : builtin_ship_names()) known += (known.empty() ? "" : ", ") + n;
     throw cont::InputError(
         path, "ship",
         "no built-in ship of this name (" + known + ") and no readable file at this path");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_ship(text.str(), path, loading);
+  return parse_ship(cont::read_input_file(path, path, "ship"), path, loading);
 }
 
 }  // namespace ship

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cont/core/errors.hpp"
+#include "cont/core/interval.hpp"
 #include "ship/definition/dynamics.hpp"
 #include "ship/definition/particulars.hpp"
 #include "ship/definition/provenance.hpp"
@@ -31,6 +32,17 @@ constexpr int kDefaultParametricStations = 41;
 constexpr int kDefaultWigleyStations = 101;
 constexpr int kDefaultWigleyWaterlines = 21;
 constexpr int kDefaultOffsetsSubdivisions = 4;
+
+// Documented ranges (SHIP_FORMAT.md) shared by several keys.
+constexpr double kMaxLength = 500.0;  // L_bp [m]; the longest ships are about 400 m
+constexpr double kMaxMass = 1e9;      // displacement [kg]; the largest ships are about 6e8 kg
+// Form coefficients C_b, C_M, C_WP: real hulls lie above 0.3; below 0.1 a hull is a plank.
+inline const cont::Interval kCoefficientRange{0.1, 1.0, false, false};
+// Resistance polynomial: at most this many coefficients (degree 11).
+constexpr std::size_t kMaxPolynomialCoefficients = 12;
+// Stations, waterlines and table rows of a hull: beyond this the hull is not better resolved,
+// only slower to integrate.
+constexpr int kMaxStations = 2000;
 
 inline std::string fmt(double v, int precision = 6) {
   std::ostringstream s;
@@ -92,30 +104,22 @@ class Record {
   std::vector<Coefficient> list_;
 };
 
-inline double positive(const TomlTable& t, const std::string& key, const std::string& what) {
-  const double v = t.required_number(key, what);
-  if (!(v > 0.0)) t.fail(key, "must be positive (" + what + "), got " + fmt(v));
-  return v;
+// Checked numbers of a ship file, each with its documented range (SHIP_FORMAT.md).
+inline double required_in(const TomlTable& t, const std::string& key, const cont::Interval& range,
+                          const std::string& what) {
+  if (auto v = t.number_in(key, range, what)) return *v;
+  t.fail(key, "missing; expected " + what);
 }
 
-inline std::optional<double> optional_positive(const TomlTable& t, const std::string& key,
-                                               const std::string& what) {
-  auto v = t.number(key);
-  if (v && !(*v > 0.0)) t.fail(key, "must be positive (" + what + "), got " + fmt(*v));
-  return v;
+inline std::optional<double> optional_in(const TomlTable& t, const std::string& key,
+                                         const cont::Interval& range, const std::string& what) {
+  return t.number_in(key, range, what);
 }
 
 inline std::optional<double> optional_in(const TomlTable& t, const std::string& key, double lo,
                                          double hi, bool lo_open, bool hi_open,
                                          const std::string& what) {
-  auto v = t.number(key);
-  if (v) {
-    const bool ok = (lo_open ? *v > lo : *v >= lo) && (hi_open ? *v < hi : *v <= hi);
-    if (!ok)
-      t.fail(key, "must lie in " + std::string(lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) +
-                      (hi_open ? ")" : "]") + " (" + what + "), got " + fmt(*v));
-  }
-  return v;
+  return t.number_in(key, cont::Interval{lo, hi, lo_open, hi_open}, what);
 }
 
 inline std::string polynomial_unit(std::size_t i) {
@@ -143,10 +147,12 @@ HullResult read_hull(const TomlTable& root, const Particulars& p, double rho,
 
 /// Calm-water hydrostatics of the hull at the design draughts (KB, BM, KM, waterplane), recorded
 /// as derived; the centre of gravity for hydrostatics: lcg (given, else the LCB) and kg (KM - GM
-/// when GM is given, else the given KG, else NaN).
+/// when GM is given, else the given KG, else NaN). `km_estimated`: the hull up to the deck is an
+/// estimate (Lewis sections of `sections` and `parametric`), whose KM may be tens of percent off,
+/// so a given KG and GM are not checked against each other.
 void derive_hydrostatics(const TomlTable& particulars, const Particulars& p,
-                         const HullGeometry& geometry, double rho, Record& rec, double& lcg,
-                         double& kg);
+                         const HullGeometry& geometry, double rho, bool km_estimated, Record& rec,
+                         double& lcg, double& kg);
 
 /// Reads [loading], [added_mass], [rudder], [autopilot], [roll_damping] and [manoeuvring]
 /// (read_dynamics.cpp). `gm` is the metacentric height used for roll (NaN if unknown).

@@ -79,6 +79,27 @@ double TomlTable::required_number(const std::string& key, const std::string& wha
   fail(key, "missing; expected " + what);
 }
 
+std::optional<double> TomlTable::number_in(const std::string& key, const cont::Interval& range,
+                                           const std::string& what) const {
+  const auto v = number(key);
+  if (v && !range.contains(*v)) {
+    const std::string bound = range.text();
+    const bool interval = bound.front() == '(' || bound.front() == '[';
+    fail(key, std::string(interval ? "must lie in " : "must be ") + bound + " (" + what +
+                  "), got " + cont::shortest_text(*v));
+  }
+  return v;
+}
+
+std::optional<long long> TomlTable::integer_in(const std::string& key, long long lo, long long hi,
+                                               const std::string& what) const {
+  const auto n = integer(key);
+  if (n && (*n < lo || *n > hi))
+    fail(key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (" + what +
+                  "), got " + std::to_string(*n));
+  return n;
+}
+
 std::optional<long long> TomlTable::integer(const std::string& key) const {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;

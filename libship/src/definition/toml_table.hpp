@@ -9,6 +9,8 @@
 
 #include <toml++/toml.h>
 
+#include "cont/core/interval.hpp"
+
 namespace ship::detail {
 
 class TomlTable {
@@ -28,6 +30,13 @@ class TomlTable {
 
   std::optional<double> number(const std::string& key) const;
   double required_number(const std::string& key, const std::string& what) const;
+  /// A number that must lie in `range` (its documented range, SHIP_FORMAT.md): the error quotes
+  /// the range, `what` the value is, and the value in its shortest form (as typed).
+  std::optional<double> number_in(const std::string& key, const cont::Interval& range,
+                                  const std::string& what) const;
+  /// An integer in [lo, hi].
+  std::optional<long long> integer_in(const std::string& key, long long lo, long long hi,
+                                      const std::string& what) const;
   std::optional<long long> integer(const std::string& key) const;
   std::optional<std::string> string(const std::string& key) const;
   std::optional<std::vector<double>> numbers(const std::string& key) const;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cont/core/errors.hpp"
+#include "cont/core/input_file.hpp"
 
 namespace ship {
 
@@ -107,6 +108,15 @@ OffsetsTable parse_offsets_csv(std::string_view text, std::string_view source_vi
   if (rows.size() < 3)
     r.fail(rows.back().first, 0,
            "needs at least two stations, got " + std::to_string(rows.size() - 1));
+  // A finer table resolves the hull no better and only slows every integration over it.
+  constexpr std::size_t kMaxStations = 2000, kMaxWaterlines = 500;
+  if (rows.size() - 1 > kMaxStations)
+    r.fail(rows[kMaxStations + 1].first, 0,
+           "at most " + std::to_string(kMaxStations) + " stations, got " +
+               std::to_string(rows.size() - 1));
+  if (nw > kMaxWaterlines)
+    r.fail(hrow, kMaxWaterlines + 3,
+           "at most " + std::to_string(kMaxWaterlines) + " waterlines, got " + std::to_string(nw));
   t.half_breadth.resize(static_cast<Eigen::Index>(rows.size() - 1), static_cast<Eigen::Index>(nw));
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto& [row, cells] = rows[i];
@@ -152,11 +162,7 @@ OffsetsTable parse_offsets_csv(std::string_view text, std::string_view source_vi
 }
 
 OffsetsTable read_offsets_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw cont::InputError(path, "offsets", "cannot read the offsets file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_offsets_csv(text.str(), path);
+  return parse_offsets_csv(cont::read_input_file(path, path, "offsets"), path);
 }
 
 }  // namespace ship

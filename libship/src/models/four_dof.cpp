@@ -6,6 +6,7 @@
 #include "ship/hull/lewis_section.hpp"
 #include "ship/hydrostatics/ship_hydrostatics.hpp"
 #include "ship/manoeuvring/rudder_normal_force.hpp"
+#include "ship/waves/breaking.hpp"
 
 namespace ship {
 
@@ -58,7 +59,8 @@ FourDof::FourDof(const Ship& ship, const FourDofOptions& options)
   if (options.wave_force_headings < 8)
     throw cont::InputError("FourDofOptions", "wave_force_headings", "must be >= 8");
   if (options.restoring == Restoring::OnTheWave) {
-    if (!(options.restoring_steepness > 0.0 && options.restoring_steepness < 1.0 / 7.0))
+    if (!(options.restoring_steepness > 0.0 &&
+          options.restoring_steepness < ship::kBreakingSteepness))
       throw cont::InputError("FourDofOptions", "restoring_steepness",
                              "GZ on the wave needs a reference steepness H/lambda in (0, 1/7)");
     if (!(options.restoring_cut_tolerance > 0.0 && options.restoring_cut_tolerance < 1e-2))

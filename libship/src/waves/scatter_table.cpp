@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cont/core/errors.hpp"
+#include "cont/core/input_file.hpp"
 
 namespace ship {
 
@@ -72,6 +73,15 @@ ScatterTable parse_scatter_table_csv(std::string_view text, std::string_view sou
     t.zero_crossing_periods.push_back(tz);
   }
   const std::size_t nt = t.zero_crossing_periods.size();
+  // Each cell is a sea state to analyse; IACS Rec. 34 has 16 x 17 of them.
+  constexpr std::size_t kMaxClasses = 100;
+  if (nt > kMaxClasses)
+    fail(hrow, kMaxClasses + 2,
+         "at most " + std::to_string(kMaxClasses) + " T_z classes, got " + std::to_string(nt));
+  if (rows.size() - 1 > kMaxClasses)
+    fail(rows[kMaxClasses + 1].first, 0,
+         "at most " + std::to_string(kMaxClasses) + " H_s classes, got " +
+             std::to_string(rows.size() - 1));
   t.occurrences.resize(static_cast<Eigen::Index>(rows.size() - 1), static_cast<Eigen::Index>(nt));
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto& [row, cells] = rows[i];
@@ -96,11 +106,7 @@ ScatterTable parse_scatter_table_csv(std::string_view text, std::string_view sou
 }
 
 ScatterTable read_scatter_table_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw cont::InputError(path, "scatter table", "cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scatter_table_csv(text.str(), path);
+  return parse_scatter_table_csv(cont::read_input_file(path, path, "scatter table"), path);
 }
 
 }  // namespace ship

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "cont/core/interval.hpp"
+
 namespace analyses {
 
 struct ValueRange {
@@ -28,6 +30,11 @@ ValueRange parse_value_range(std::string_view text, std::string_view flag,
 /// Parses one finite number given to `flag` (the whole text must be the number).
 /// Throws cont::InputError(flag, text, "not a number") otherwise.
 double parse_number(std::string_view text, std::string_view flag);
+
+/// Parses one number given to `flag` that must lie in `range`, its documented range; the error
+/// quotes the text as typed: cont::InputError(flag, text, "must lie in (0, 10]" + what).
+double parse_number_in(std::string_view text, std::string_view flag, const cont::Interval& range,
+                       std::string_view what = "");
 
 /// Parses one integer in [min, max] given to `flag`; throws cont::InputError otherwise.
 int parse_integer(std::string_view text, std::string_view flag, int min, int max);

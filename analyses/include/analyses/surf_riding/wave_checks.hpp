@@ -10,10 +10,15 @@
 
 #include <string_view>
 
+#include "ship/waves/breaking.hpp"
+
 namespace analyses {
 
-/// Deep-water breaking limit of the steepness H/lambda.
-inline constexpr double kBreakingSteepness = 1.0 / 7.0;
+using ship::kBreakingSteepness;
+/// The documented range of lambda/L: below 0.2 the wave is shorter than a fifth of the ship and
+/// exerts almost no surge force (Fn_cr -> 0); above 10 it is a swell the ship rides as a whole.
+inline constexpr double kMinLambdaOverL = 0.2;
+inline constexpr double kMaxLambdaOverL = 10.0;
 /// Largest steepness of the SGISC surf-riding wave grid.
 inline constexpr double kSgiscMaxSteepness = 0.15;
 
@@ -21,7 +26,7 @@ inline bool is_breaking(double steepness) {
   return steepness >= kBreakingSteepness;
 }
 
-/// Throws cont::InputError(source, value, reason) unless lambda/L > 0 (finite).
+/// Throws cont::InputError(source, value, reason) unless lambda/L lies in [0.2, 10].
 void check_lambda_over_l(double lambda_over_l, std::string_view source);
 /// Throws cont::InputError(source, value, reason) unless 0 < H/lambda < 1/7, or, for a value of
 /// a grid (in_grid), 0 < H/lambda <= 0.15.
