@@ -1,20 +1,15 @@
 #include "analyses/io/csv.hpp"
 
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
 #include "cont/core/errors.hpp"
+#include "cont/core/interval.hpp"
 
 namespace analyses {
 
 std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  return ec == std::errc() ? std::string(buffer.data(), end) : std::string("nan");
+  return cont::shortest_text(v);
 }
 
 CsvWriter::CsvWriter(std::filesystem::path file, std::vector<std::string> columns)
