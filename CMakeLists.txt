@@ -14,6 +14,7 @@ option(CAPSIZE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CAPSIZE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CAPSIZE_WERROR "Treat compiler warnings as errors" OFF)
 set(CAPSIZE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(CAPSIZE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies the sanitizers)" OFF)
 set(CAPSIZE_SANITIZE_SKIP "alignment,null,pointer-overflow,vptr,object-size" CACHE STRING
     "UBSan checks left out of a sanitizer build (see cmake/CapsizeWarnings.cmake)")
 
@@ -32,6 +33,9 @@ if(CAPSIZE_BUILD_TESTS)
 endif()
 if(CAPSIZE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(CAPSIZE_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(CapsizeInstall)

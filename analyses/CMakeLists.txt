@@ -17,7 +17,14 @@ target_compile_definitions(capsize_analyses PRIVATE
 capsize_target_defaults(capsize_analyses)
 install(DIRECTORY include/analyses DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
+# The commands and the command-line parser are a library apart from main() so that the fuzz
+# target fuzz/fuzz_command_line.cpp parses exactly as the program does.
 file(GLOB_RECURSE CAPSIZE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-add_executable(capsize ${CAPSIZE_CLI_SOURCES})
-target_link_libraries(capsize PRIVATE capsize::analyses CLI11::CLI11 nlohmann_json::nlohmann_json)
+list(REMOVE_ITEM CAPSIZE_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_library(capsize_cli STATIC ${CAPSIZE_CLI_SOURCES})
+target_include_directories(capsize_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(capsize_cli PUBLIC capsize::analyses CLI11::CLI11 nlohmann_json::nlohmann_json)
+capsize_target_defaults(capsize_cli)
+add_executable(capsize cli/main.cpp)
+target_link_libraries(capsize PRIVATE capsize_cli)
 capsize_target_defaults(capsize)

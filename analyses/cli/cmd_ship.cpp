@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/propulsion/calm_water_speed.hpp"
+#include "ship_check.hpp"
 
 namespace capsize_cli {
 
@@ -78,6 +79,25 @@ void print_table(std::ostream& os, const ship::Ship& s) {
   os << "  valid\n";
 }
 
+}  // namespace
+
+nlohmann::json ship_check_json(const ship::Ship& s) {
+  nlohmann::json coefficients = nlohmann::json::array();
+  for (const auto& c : s.coefficients()) coefficients.push_back(coefficient_json(c));
+  return {{"name", s.name()},
+          {"source", s.source()},
+          {"description", s.description()},
+          {"valid", true},
+          {"length", s.length()},
+          {"mass", s.mass()},
+          {"surge_added_mass", s.surge_added_mass()},
+          {"water_density", s.water_density()},
+          {"coefficients", coefficients},
+          {"derived", derived_json(s)}};
+}
+
+namespace {
+
 class ShipCommand : public Command {
  public:
   void declare(CLI::App& app) override {
@@ -95,18 +115,7 @@ class ShipCommand : public Command {
     if (hydrostatics_app_->parsed()) return hydrostatics_->run(invocation);
     const ship::Ship s = ship::load_ship(ship_, loading_.loading());
     if (json_) {
-      nlohmann::json coefficients = nlohmann::json::array();
-      for (const auto& c : s.coefficients()) coefficients.push_back(coefficient_json(c));
-      print_json(invocation.out, {{"name", s.name()},
-                                  {"source", s.source()},
-                                  {"description", s.description()},
-                                  {"valid", true},
-                                  {"length", s.length()},
-                                  {"mass", s.mass()},
-                                  {"surge_added_mass", s.surge_added_mass()},
-                                  {"water_density", s.water_density()},
-                                  {"coefficients", coefficients},
-                                  {"derived", derived_json(s)}});
+      print_json(invocation.out, ship_check_json(s));
     } else {
       print_table(invocation.out, s);
     }
