@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "ship/definition/ship_file.hpp"
 #include "ship/propulsion/calm_water_speed.hpp"
+#include "ship_check.hpp"
 
 namespace capsize_cli {
 
@@ -78,6 +79,26 @@ void print_table(std::ostream& os, const ship::Ship& s) {
   os << "  valid\n";
 }
 
+}  // namespace
+
+nlohmann::json ship_check_json(const ship::Ship& s) {
+  nlohmann::json coefficients = nlohmann::json::array();
+  for (const auto& c : s.coefficients()) coefficients.push_back(coefficient_json(c));
+  return {{"name", s.name()},
+          {"source", s.source()},
+          {"description", s.description()},
+          {"valid", true},
+          {"length", s.length()},
+          {"mass", s.mass()},
+          {"surge_added_mass", s.surge_added_mass()},
+          {"water_density", s.water_density()},
+          {"coefficients", coefficients},
+          {"warnings", s.warnings()},
+          {"derived", derived_json(s)}};
+}
+
+namespace {
+
 class ShipCommand : public Command {
  public:
   void declare(CLI::App& app) override {
@@ -97,19 +118,7 @@ class ShipCommand : public Command {
     for (const auto& w : s.warnings())
       invocation.err << "capsize: warning: " << s.source() << ": " << w << '\n';
     if (json_) {
-      nlohmann::json coefficients = nlohmann::json::array();
-      for (const auto& c : s.coefficients()) coefficients.push_back(coefficient_json(c));
-      print_json(invocation.out, {{"name", s.name()},
-                                  {"source", s.source()},
-                                  {"description", s.description()},
-                                  {"valid", true},
-                                  {"length", s.length()},
-                                  {"mass", s.mass()},
-                                  {"surge_added_mass", s.surge_added_mass()},
-                                  {"water_density", s.water_density()},
-                                  {"coefficients", coefficients},
-                                  {"warnings", s.warnings()},
-                                  {"derived", derived_json(s)}});
+      print_json(invocation.out, ship_check_json(s));
     } else {
       print_table(invocation.out, s);
     }
