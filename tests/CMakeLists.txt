@@ -38,5 +38,6 @@ if(NOT CAPSIZE_SANITIZE)
   add_test(NAME readme_examples
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_examples
                    --capsize $<TARGET_FILE:capsize>)
-  set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)
+  # COST: the longest test, started first so that it runs beside the others.
+  set_tests_properties(readme_examples PROPERTIES TIMEOUT 600 COST 1000)
 endif()
